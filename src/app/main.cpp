@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "hvi/analysis/fragments_command.hpp"
 #include "hvi/core/error.hpp"
 #include "hvi/core/log.hpp"
 #include "hvi/driver/material_driver.hpp"
@@ -36,7 +37,9 @@ struct CommandLine {
   std::string command;
   hvi::driver::RunOptions run;
   hvi::driver::MaterialCommand material;
+  hvi::analysis::FragmentsOptions fragments;
   std::string material_option;    // the first option only `hvi material` takes, if any
+  std::string fragments_option;   // the first option only `hvi fragments` takes, if any
   std::vector<char*> petsc_args;  // everything starting with a single '-': passed to PETSc
 };
 
@@ -83,6 +86,9 @@ CommandLine parse_command_line(int argc, char** argv) {
       if (arg == "--to") cl.material.to = parse_number(arg, value());
       if (arg == "--temperature") cl.material.temperature = parse_number(arg, value());
       if (arg == "--steps") cl.material.steps = parse_count(arg, value());
+    } else if (hvi::analysis::is_fragments_option(arg)) {
+      if (cl.fragments_option.empty()) cl.fragments_option = arg;
+      hvi::analysis::set_fragments_option(cl.fragments, arg, value());
     } else if (arg.rfind("--", 0) == 0) {
       throw hvi::InputError({"command line", 0, 0}, arg, "unknown option (see hvi --help)");
     } else if (arg.size() > 1 && arg[0] == '-') {
@@ -102,6 +108,13 @@ CommandLine parse_command_line(int argc, char** argv) {
     throw hvi::InputError({"command line", 0, 0}, cl.command, "expects exactly one input file");
   cl.run.deck = positional[1];
   cl.material.file = positional[1];
+  cl.fragments.input = positional[1];
+  if (cl.command != "fragments" && !cl.fragments_option.empty())
+    throw hvi::InputError({"command line", 0, 0}, cl.fragments_option, "only applies to hvi fragments");
+  if (cl.command == "fragments" && (cl.run.out_dir || cl.run.restart || cl.run.max_steps || !cl.material_option.empty())) {
+    const char* option = cl.run.out_dir ? "--out" : cl.run.restart ? "--restart" : cl.run.max_steps ? "--max-steps" : cl.material_option.c_str();
+    throw hvi::InputError({"command line", 0, 0}, option, "does not apply to hvi fragments");
+  }
   if (cl.command != "material" && !cl.material_option.empty())
     throw hvi::InputError({"command line", 0, 0}, cl.material_option, "only applies to hvi material");
   if (cl.command == "material" && (cl.run.out_dir || cl.run.restart || cl.run.max_steps)) {
@@ -122,8 +135,7 @@ int execute(const CommandLine& cl, MPI_Comm comm) {
     hvi::log_info(std::string("hvi ") + HVI_VERSION);
     return hvi::kExitOk;
   }
-  if (cl.command == "fragments")
-    throw hvi::InputError({"command line", 0, 0}, "fragments", "fragment detection is not implemented yet in this version of hvi");
+  if (cl.command == "fragments") return hvi::analysis::run_fragments_command(cl.fragments, comm);
   if (cl.command == "material")
     hvi::driver::run_material(cl.material, comm);
   else if (cl.command == "check")

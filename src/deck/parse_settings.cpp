@@ -5,12 +5,16 @@ namespace hvi::deck::detail {
 
 RunSettings parse_run(const TableReader& run) {
   run.reject_unknown_keys(
-      {"end_time", "cfl", "max_steps", "dt_min", "rebalance_threshold", "progress_interval"});
+      {"end_time", "cfl", "max_steps", "dt_min", "dt_min_ratio", "energy_error_limit", "rebalance_threshold",
+       "progress_interval"});
   RunSettings settings;
   settings.end_time = run.number("end_time", Range::above(0));
   settings.cfl = run.optional_number("cfl", Range::left_open(0, 1));
   settings.max_steps = run.optional_integer("max_steps", Range::at_least(0));
   settings.dt_min = run.optional_number("dt_min", Range::at_least(0)).value_or(settings.dt_min);
+  settings.dt_min_ratio = run.optional_number("dt_min_ratio", Range::closed(0, 1)).value_or(settings.dt_min_ratio);
+  settings.energy_error_limit =
+      run.optional_number("energy_error_limit", Range::at_least(0)).value_or(settings.energy_error_limit);
   settings.rebalance_threshold =
       run.optional_number("rebalance_threshold", Range::above(1)).value_or(settings.rebalance_threshold);
   settings.progress_interval =

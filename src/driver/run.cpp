@@ -227,6 +227,7 @@ void run(const RunOptions& options, MPI_Comm comm) {
 
   Progress progress(model, sim.clock());
   const std::int64_t first_step = sim.clock().step;
+  const double first_dt = sim.clock().dt;
   const auto finished = [&]() {
     const Clock& c = sim.clock();
     return c.time >= model.run.end_time * (1.0 - 1e-12) || (model.run.max_steps && c.step >= *model.run.max_steps);
@@ -240,8 +241,16 @@ void run(const RunOptions& options, MPI_Comm comm) {
       if (model.run.dt_min > 0.0 && clock.dt < model.run.dt_min && !last)
         throw NumericalError("time step " + format_seconds(clock.dt) + " fell below dt_min = " +
                              format_seconds(model.run.dt_min) + " at step " + std::to_string(clock.step));
+      if (model.run.dt_min_ratio > 0.0 && clock.dt < model.run.dt_min_ratio * first_dt && !last)
+        throw NumericalError("time step " + format_seconds(clock.dt) + " fell below dt_min_ratio = " +
+                             std::to_string(model.run.dt_min_ratio) + " times the first step " +
+                             format_seconds(first_dt) + " at step " + std::to_string(clock.step));
       sim.compute_forces();
       sim.kick(last);
+      if (model.run.energy_error_limit > 0.0 && std::abs(sim.totals().energy_error) > model.run.energy_error_limit)
+        throw NumericalError("the relative energy error " + std::to_string(sim.totals().energy_error) +
+                             " passed energy_error_limit = " + std::to_string(model.run.energy_error_limit) +
+                             " at step " + std::to_string(clock.step));
       if (last || clock.step == first_step || schedule.history_due(clock.time, model.output)) history.append(history_row(sim));
       if (last || clock.step == first_step || schedule.output_due(clock.time, model.output)) outputs.write_fields(sim);
       progress.report(sim.clock(), sim.totals(), last);

@@ -9,10 +9,13 @@ namespace hvi::sph {
 
 namespace {
 
-// Below this smallest eigenvalue of the moment matrix M (which is the identity inside a regular
-// distribution and about 1/2 across a free surface) the particle has too few neighbours on some side
-// for a meaningful correction (a thin sheet, an isolated pair): it keeps the plain kernel gradient.
-constexpr double kMinMomentEigenvalue = 0.2;
+// The moment matrix M is the identity inside a regular distribution, about 1/2 across a free surface
+// (corners ~0.21), and V/h^3 times that where the particles' volumes no longer match their smoothing
+// length (expanding explosion products). An eigenvalue below this fraction of the mean one means the
+// particle has (almost) no neighbours in that direction (a thin sheet, an isolated pair); the
+// inverse then uses the clamped eigenvalue, so the correction stays exact in the directions it can
+// see and bounded in the others.
+constexpr double kMinMomentEigenvalueRatio = 0.2;
 
 template <class Fn>
 void with_kernel(deck::KernelKind kind, Fn&& fn) {
@@ -87,18 +90,26 @@ void velocity_gradient_loop(const KinematicsInput& in, double* T, double* M) {
   }
 }
 
-// B = M^-1 when M is well conditioned, else the identity (stored as symmetric Voigt 6).
+// B = M^-1 when M is well conditioned, else the inverse with its small eigenvalues clamped to
+// kMinMomentEigenvalueRatio times the mean one; the identity without neighbours. Stored as
+// symmetric Voigt 6.
 void correction_from_moments(const double* M, double* B) {
   Eigen::Matrix3d moment;
   moment << M[0], M[5], M[4], M[5], M[1], M[3], M[4], M[3], M[2];
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-  eigen.computeDirect(moment, Eigen::EigenvaluesOnly);
-  if (eigen.eigenvalues()(0) < kMinMomentEigenvalue) {
-    B[0] = B[1] = B[2] = 1.0;
-    B[3] = B[4] = B[5] = 0.0;
-    return;
+  const double trace = M[0] + M[1] + M[2];
+  Eigen::Matrix3d inv = Eigen::Matrix3d::Identity();
+  if (trace > 0.0) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(moment, Eigen::EigenvaluesOnly);
+    const double floor = kMinMomentEigenvalueRatio * trace / 3.0;
+    if (eigen.eigenvalues()(0) >= floor) {
+      inv = moment.inverse();
+    } else {
+      eigen.computeDirect(moment, Eigen::ComputeEigenvectors);
+      const Eigen::Vector3d clamped = eigen.eigenvalues().cwiseMax(floor).cwiseInverse();
+      inv = eigen.eigenvectors() * clamped.asDiagonal() * eigen.eigenvectors().transpose();
+    }
   }
-  const Eigen::Matrix3d inv = moment.inverse();
   B[0] = inv(0, 0);
   B[1] = inv(1, 1);
   B[2] = inv(2, 2);

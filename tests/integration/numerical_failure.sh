@@ -55,7 +55,10 @@ for ranks in 1 2; do
     ls "$out"/checkpoint_*.h5 > /dev/null 2>&1 || fail "$deck on $ranks ranks: no emergency checkpoint"
     ls "$out"/*.tmp > /dev/null 2>&1 && fail "$deck on $ranks ranks: a half-written file was left behind"
   done
-  grep -q "non-finite" "unstable.np$ranks.log" || fail "unstable: message does not say what failed"
+  # The unstable run is caught by whichever guard trips first: a non-finite state, the collapse
+  # of the time step or the energy error.
+  grep -qE "non-finite|dt_min_ratio|energy_error_limit" "unstable.np$ranks.log" ||
+    fail "unstable: message does not say what failed"
   grep -q "fell below dt_min" "small_dt.np$ranks.log" || fail "small_dt: message does not name dt_min"
 done
 

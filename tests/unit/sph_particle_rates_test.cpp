@@ -119,10 +119,9 @@ TEST(SphParticleRates, CorrectedGradientIsExactForLinearFieldsEverywhere) {
 
 // The exactness does not rest on the lattice: L_a = A M_a M_a^-1 for any positions and volumes, as
 // long as the sums for T and M use the same weights V_b. Jittered positions (0.2 dx), random masses,
-// densities and h. Below the surface layer every particle is exact. In the surface layer a few edge
-// and corner particles fall back to the plain gradient (B = I), because the smallest eigenvalue of
-// their moment matrix drops below the 0.2 threshold of particle_rates.cpp (on the regular lattice it
-// is 0.2116 at a corner, 0.276 at an edge, 0.497 on a face); those are counted, not tested.
+// densities and h. Every particle is exact here: the smallest eigenvalue of a moment matrix stays
+// above 0.2 of the mean one (the clamp of particle_rates.cpp; on the regular lattice the smallest is
+// 0.2116 at a corner, 0.276 at an edge, 0.497 on a face, the mean about 0.5-0.7).
 TEST(SphParticleRates, CorrectedGradientIsExactOnAnIrregularCloud) {
   BlockRates rates;
   std::mt19937 gen(23u);
@@ -137,17 +136,8 @@ TEST(SphParticleRates, CorrectedGradientIsExactOnAnIrregularCloud) {
                                  rates.list);
   set_linear_velocity(rates, kA, kOffset);
   rates.velocity_gradient(PairForm::Corrected);
-  int fallback = 0;
-  for (std::size_t a = 0; a < rates.size(); ++a) {
-    const double* B = &rates.B[6 * a];
-    const bool identity = B[0] == 1.0 && B[1] == 1.0 && B[2] == 1.0 && B[3] == 0.0 && B[4] == 0.0 && B[5] == 0.0;
-    if (identity && rates.block.depth(a) == 0) {
-      ++fallback;
-      continue;
-    }
+  for (std::size_t a = 0; a < rates.size(); ++a)
     ASSERT_LT((rates.gradient_of(a) - kA).norm(), 1e-10 * kA.norm()) << "particle " << a;
-  }
-  EXPECT_LT(fallback, 40) << "of 488 surface particles";
 }
 
 // The plain sum (3.3.13) at an interior particle: v_b - v_a = A (x_b - x_a), so
@@ -323,6 +313,40 @@ TEST(SphParticleRates, ViscosityConservesMomentumAndHeatsByItsWork) {
       EXPECT_LT(std::abs(w.kinetic + w.internal + w.heating), 1e-10 * w.scale) << "form " << int(form);
     }
   }
+}
+
+}  // namespace
+
+namespace {
+
+// A particle whose neighbours all lie on one line (a chain): its moment matrix has rank one. The
+// clamped inverse keeps the gradient along the chain exact and bounded across it, instead of the
+// isotropic 3x overestimate or an unbounded inverse.
+TEST(SphParticleRates, ChainKeepsTheGradientAlongItExact) {
+  const int n = 9;
+  std::vector<double> x(3 * n, 0.0), v(3 * n, 0.0), m(n, 1e-3), h(n, 1.3e-3), rho(n, 1000.0);
+  for (int i = 0; i < n; ++i) {
+    x[3 * i] = 1e-3 * i;
+    v[3 * i] = 250.0 * x[3 * i];        // dv_x/dx = 250 1/s
+    v[3 * i + 1] = -40.0 * x[3 * i];    // dv_y/dx = -40 1/s
+  }
+  hvi::sph::NeighbourList list;
+  hvi::sph::build_neighbour_list(x, h, n, 2.0, 0.0, list);
+  hvi::sph::KinematicsInput in;
+  in.position = x;
+  in.velocity = v;
+  in.mass = m;
+  in.smoothing_length = h;
+  in.density = rho;
+  in.n_owned = n;
+  in.list = &list;
+  std::vector<double> L(9 * n), B(6 * n), scratch(15 * n);
+  hvi::sph::calc_velocity_gradient_for_particles(hvi::deck::KernelKind::CubicSpline, PairForm::Corrected, in,
+                                                 {L, B, scratch});
+  const int middle = n / 2;
+  EXPECT_NEAR(L[9 * middle + 0], 250.0, 1e-9);   // L_xx
+  EXPECT_NEAR(L[9 * middle + 3], -40.0, 1e-9);   // L_yx
+  for (int c : {1, 2, 4, 5, 7, 8}) EXPECT_EQ(L[9 * middle + c], 0.0) << c;  // nothing across the chain
 }
 
 }  // namespace

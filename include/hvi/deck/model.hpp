@@ -21,6 +21,11 @@ struct RunSettings {
   std::optional<double> cfl;             // default 0.3 (SPH) / 0.67 (FEM), see effective_cfl()
   std::optional<std::int64_t> max_steps; // absolute step number, counted from the original start
   double dt_min = 0.0;                   // 0: no lower bound
+  // Blow-up guards (exit 3 with an emergency checkpoint, like LS-DYNA's DTMIN and ENDENG): the time
+  // step falls below dt_min_ratio times the first step of the run, or the relative energy error of
+  // history.csv passes energy_error_limit. 0 switches a guard off.
+  double dt_min_ratio = 1e-3;
+  double energy_error_limit = 0.5;
   double rebalance_threshold = 1.25;     // repartition when max/mean owned work exceeds this
   double progress_interval = 2.0;        // wall-clock seconds between progress lines
 };
