@@ -132,6 +132,7 @@ FragmentResult number_fragments(const PointSet& points, std::span<const std::int
 
   // Fixed-point scales from the global largest magnitudes: mass, mass * position, mass * velocity.
   double max_abs[3] = {0.0, 0.0, 0.0};
+  // (Excluded rows widen the scales a little; they are not summed.)
   for (std::size_t r = 0; r < n; ++r) max_abs[0] = std::max(max_abs[0], std::abs(points.mass[r]));
   max_abs[1] = largest_product(points.mass, points.position, n);
   if (moving) max_abs[2] = largest_product(points.mass, points.velocity, n);
@@ -144,6 +145,7 @@ FragmentResult number_fragments(const PointSet& points, std::span<const std::int
   ClusterSums noise;
   for (std::size_t r = 0; r < n; ++r) {
     const std::int32_t c = component[r];
+    if (c == kExcluded) continue;
     ClusterSums* sums = &noise;
     if (c >= 0) {
       if (record_of[c] < 0) {
@@ -251,7 +253,7 @@ FragmentResult number_fragments(const PointSet& points, std::span<const std::int
   result.fragment.resize(n);
   for (std::size_t r = 0; r < n; ++r) {
     const std::int32_t c = component[r];
-    result.fragment[r] = c < 0 ? 0 : ids[sent_at[record_of[c]]];
+    result.fragment[r] = c == kExcluded ? -1 : c < 0 ? 0 : ids[sent_at[record_of[c]]];
   }
   return result;
 }

@@ -12,7 +12,10 @@
 
 namespace hvi::analysis::detail {
 
-// component: per owned row, -1 for noise; label: per component, global. Fills every field of the
+// Component of a row left out altogether (PointSet::excluded): fragment -1, in no total.
+constexpr std::int32_t kExcluded = -2;
+
+// component: per owned row, -1 for noise, kExcluded; label: per component, global. Fills every field of the
 // result except merge_rounds. Collective.
 FragmentResult number_fragments(const PointSet& points, std::span<const std::int32_t> component,
                                 std::span<const std::uint64_t> label, int dust, MPI_Comm comm);

@@ -24,6 +24,7 @@ void check_input(const PointSet& points, const parallel::HaloPlan& halo, const C
     fail("the points are not laid out like the halo plan (owned rows, then its ghosts)");
   if (points.position.size() != 3 * rows) fail("position must have 3 values per row");
   if (!points.failed.empty() && points.failed.size() != rows) fail("failed must have one value per row");
+  if (!points.excluded.empty() && points.excluded.size() != rows) fail("excluded must have one value per row");
   if (points.mass.size() < points.n_owned) fail("mass must cover the owned rows");
   if (!points.velocity.empty() && points.velocity.size() < 3 * points.n_owned)
     fail("velocity must cover the owned rows");
@@ -46,9 +47,16 @@ FragmentResult find_fragments(const PointSet& points, const parallel::HaloPlan& 
   const std::size_t rows = points.id.size(), n_owned = points.n_owned;
   const bool skip_failed = options.skip_failed && !points.failed.empty();
 
-  // Failed particles are in no link (and in no DBSCAN density), so they are left out of the index.
-  const detail::CellIndex index =
-      detail::build_cell_index(points.position, skip_failed ? points.failed : std::span<const std::uint8_t>(), options.eps);
+  // Failed and excluded particles are in no link (and in no DBSCAN density), so they are left out
+  // of the index.
+  std::vector<std::uint8_t> skip;
+  if (skip_failed || !points.excluded.empty()) {
+    skip.assign(rows, 0);
+    for (std::size_t r = 0; r < rows; ++r)
+      skip[r] = (skip_failed && points.failed[r]) || (!points.excluded.empty() && points.excluded[r]);
+  }
+  const detail::CellIndex index = detail::build_cell_index(points.position, skip, options.eps);
+  auto is_excluded = [&](std::size_t r) { return !points.excluded.empty() && points.excluded[r]; };
 
   std::vector<std::int32_t> component(rows, -1);
   std::size_t components = 0;
@@ -60,7 +68,7 @@ FragmentResult find_fragments(const PointSet& points, const parallel::HaloPlan& 
     take_components(detail::connected_components(index, {}));
     // A failed particle is a cluster of its own (dust unless dust <= 1).
     for (std::size_t r = 0; r < rows; ++r)
-      if (component[r] < 0) component[r] = static_cast<std::int32_t>(components++);
+      if (component[r] < 0 && !is_excluded(r)) component[r] = static_cast<std::int32_t>(components++);
   } else {
     // Owners decide which of their points are core; ghosts learn it from them.
     const std::vector<std::int32_t> count = detail::count_neighbours(index, n_owned, options.min_points);
@@ -88,6 +96,8 @@ FragmentResult find_fragments(const PointSet& points, const parallel::HaloPlan& 
       if (border[s] >= 0) component[index.row[s]] = border[s];
   }
 
+  for (std::size_t r = 0; r < rows; ++r)
+    if (is_excluded(r)) component[r] = detail::kExcluded;
   FragmentResult result = detail::number_fragments(points, std::span(component).first(n_owned), label,
                                                    options.dust, comm);
   result.merge_rounds = rounds;

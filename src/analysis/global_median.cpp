@@ -2,9 +2,9 @@
 #include <cmath>
 #include <vector>
 
-#include "point_cloud_input.hpp"
+#include "hvi/analysis/global_median.hpp"
 
-namespace hvi::analysis::detail {
+namespace hvi::analysis {
 
 std::optional<double> global_median_of_positive(std::span<const double> values, MPI_Comm comm) {
   auto usable = [](double v) { return v > 0.0 && std::isfinite(v); };
@@ -35,4 +35,4 @@ std::optional<double> global_median_of_positive(std::span<const double> values, 
   return std::bit_cast<double>(prefix);
 }
 
-}  // namespace hvi::analysis::detail
+}  // namespace hvi::analysis

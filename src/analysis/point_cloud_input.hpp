@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "hvi/analysis/global_median.hpp"
 #include "hvi/core/field_table.hpp"
 
 namespace hvi::analysis::detail {
@@ -30,9 +31,5 @@ PointCloud read_hvi_output(const std::string& path, MPI_Comm comm);
 
 // Global ids are the data rows' order in the file (0, 1, ...). Blank lines are skipped. Collective.
 PointCloud read_csv_points(const std::string& path, MPI_Comm comm);
-
-// The lower median of the positive finite values over all ranks (exact: a radix selection on the
-// bit patterns, which order positive doubles like their values); empty when there are none.
-std::optional<double> global_median_of_positive(std::span<const double> values, MPI_Comm comm);
 
 }  // namespace hvi::analysis::detail

@@ -33,7 +33,7 @@ Model parse_deck(const std::string& path, const FileReader& read, const ParseOpt
   const toml::table root = parse_toml(deck_file.text, path);
   const TableReader deck(root, path, "the deck", "");
   deck.reject_unknown_keys({"title", "run", "output", "checkpoint", "sph", "fem", "material", "body", "wall",
-                            "boundary", "initial", "detonation"});
+                            "boundary", "initial", "detonation", "fragments", "metrics"});
 
   Model model;
   model.deck_path = path;
@@ -50,6 +50,9 @@ Model parse_deck(const std::string& path, const FileReader& read, const ParseOpt
   model.boundaries = parse_boundaries(deck, model.bodies);
   model.initials = parse_initials(deck, model.bodies);
   model.detonations = parse_detonations(deck, model.bodies, model.materials);
+  if (auto fragments = deck.optional_table("fragments"))
+    model.fragments = parse_fragments(*fragments, model.bodies, model.materials);
+  if (auto metrics = deck.optional_table("metrics")) model.metrics = parse_metrics(*metrics, model.bodies);
   model.sources = files.sources();
   return model;
 }

@@ -59,6 +59,12 @@ std::vector<Initial> parse_initials(const TableReader& deck, const std::vector<B
 std::vector<Detonation> parse_detonations(const TableReader& deck, const std::vector<Body>& bodies,
                                           const std::vector<Material>& materials);
 
+// ---------------------------------------------------------------- parse_analysis.cpp
+// [fragments]: without `bodies`, every body whose material is not an explosive.
+FragmentSettings parse_fragments(const TableReader& fragments, const std::vector<Body>& bodies,
+                                 const std::vector<Material>& materials);
+MetricsSettings parse_metrics(const TableReader& metrics, const std::vector<Body>& bodies);
+
 // ---------------------------------------------------------------- entry_names.cpp
 // The value of `key` (a string, not empty), which must not name an earlier entry of `taken`.
 std::string unique_name(const TableReader& entry, std::string_view key,

@@ -6,10 +6,13 @@
 #include <filesystem>
 #include <map>
 
+#include "hvi/analysis/fragment_files.hpp"
 #include "hvi/core/error.hpp"
 #include "hvi/core/log.hpp"
 #include "hvi/core/timers.hpp"
 #include "hvi/deck/parser.hpp"
+#include "hvi/driver/fragment_detection.hpp"
+#include "hvi/driver/impact_metrics_output.hpp"
 #include "hvi/driver/progress.hpp"
 #include "hvi/driver/schedule.hpp"
 #include "hvi/driver/simulation.hpp"
@@ -47,12 +50,26 @@ void make_output_dir(const std::string& dir, MPI_Comm comm) {
   throw InputError(problem);
 }
 
+// A failure on rank 0 (an unwritable file) stops every rank alike.
+void agree_on_failure(std::string failure, MPI_Comm comm) {
+  int length = static_cast<int>(failure.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, comm);
+  if (length == 0) return;
+  failure.resize(length);
+  MPI_Bcast(failure.data(), length, MPI_CHAR, 0, comm);
+  throw std::runtime_error(failure);
+}
+
 std::vector<std::string> history_columns(const deck::Model& model) {
   std::vector<std::string> columns{"time",           "step",         "dt",         "kinetic_energy",
                                    "internal_energy", "contact_energy", "total_energy", "momentum_x",
                                    "momentum_y",     "momentum_z",   "external_work", "energy_error",
                                    "mass"};
   for (std::size_t w = 0; w < model.walls.size(); ++w) columns.push_back("wall_force_" + std::to_string(w));
+  for (const deck::Body& body : model.bodies) {
+    columns.push_back("contact_force_" + body.name);
+    for (const char* axis : {"_x", "_y", "_z"}) columns.push_back("velocity_" + body.name + axis);
+  }
   return columns;
 }
 
@@ -62,6 +79,11 @@ std::vector<double> history_row(const Simulation& sim) {
                           t.kinetic,         t.internal,   t.contact,  t.total,   t.momentum[0],
                           t.momentum[1],     t.momentum[2], t.external_work, t.energy_error, t.mass};
   row.insert(row.end(), t.wall_force.begin(), t.wall_force.end());
+  for (const BodyTotals& body : sim.body_totals()) {
+    const auto& f = body.contact_force;
+    row.push_back(std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]));
+    row.insert(row.end(), body.velocity.begin(), body.velocity.end());
+  }
   return row;
 }
 
@@ -69,6 +91,11 @@ std::vector<std::string> extra_fields(const deck::Model& model) {
   std::vector<std::string> extras;
   for (const std::string& f : model.output.fields)
     if (io::is_extra_particle_field(f)) extras.push_back(f);
+  // Fragments are shown where they are and where they came from (thesis Fig. 6.22).
+  if (model.fragments) {
+    extras.push_back("fragment");
+    if (std::find(extras.begin(), extras.end(), "initial_position") == extras.end()) extras.push_back("initial_position");
+  }
   return extras;
 }
 
@@ -88,6 +115,8 @@ class Outputs {
   void write_fields(const Simulation& sim) {
     ScopedPhase phase(Phase::Output);
     const std::string file_name = output_name(schedule_.output_index);
+    std::vector<std::int64_t> fragment;
+    if (model_.fragments) fragment = write_fragment_table(sim);
     {
       io::H5File file = io::H5File::create((fs::path(dir_) / file_name).string(), comm_);
       file.write_attribute("/", "time", sim.clock().time);
@@ -96,7 +125,7 @@ class Outputs {
       MPI_Comm_size(comm_, &size);
       file.write_attribute("/", "ranks", size);
       file.write_attribute("/", "hvi_version", std::string(HVI_VERSION));
-      io::write_particles(file, sim.particles(), sim.velocity_at_step(), extras_, rank_);
+      io::write_particles(file, sim.particles(), sim.velocity_at_step(), extras_, rank_, fragment);
       file.close();
     }
     schedule_.outputs.push_back({sim.clock().time, file_name, sim.global_particle_count()});
@@ -139,6 +168,24 @@ class Outputs {
   }
 
  private:
+  // Finds the fragments, writes their table next to the field output and returns the fragment id
+  // of each owned particle.
+  std::vector<std::int64_t> write_fragment_table(const Simulation& sim) {
+    ScopedPhase phase(Phase::Fragments);
+    const DetectedFragments found = detect_fragments(sim, *model_.fragments, model_.fragments->bodies);
+    const std::string path = (fs::path(dir_) / fragment_table_name(schedule_.output_index)).string();
+    std::string failure;
+    if (rank_ == 0) {
+      try {
+        analysis::write_fragment_table(path, found.result.table);
+      } catch (const std::exception& error) {
+        failure = error.what();
+      }
+    }
+    agree_on_failure(failure, comm_);
+    return found.result.fragment;
+  }
+
   const deck::Model& model_;
   Schedule& schedule_;
   MPI_Comm comm_;
@@ -188,6 +235,9 @@ deck::Model load_model(const RunOptions& options, MPI_Comm comm) {
   model.run = now.run;
   model.output = now.output;
   model.checkpoint = now.checkpoint;
+  // The analyses do not change the physics: the deck given now decides them too.
+  model.fragments = now.fragments;
+  model.metrics = now.metrics;
   if (deck::source_digest(now) != meta.digest)
     log_info("note: " + options.deck + " differs from the deck stored in " + *options.restart +
              "; its [run], [output] and [checkpoint] are used, the model comes from the checkpoint");
@@ -217,7 +267,8 @@ void run(const RunOptions& options, MPI_Comm comm) {
     schedule.resume_at(sim.clock().time, model.output, model.checkpoint);
   }
   Outputs outputs(model, schedule, comm);
-  io::HistoryWriter history((fs::path(model.output.dir) / "history.csv").string(), history_columns(model), rank == 0,
+  const std::string history_path = (fs::path(model.output.dir) / "history.csv").string();
+  io::HistoryWriter history(history_path, history_columns(model), rank == 0,
                             options.restart ? sim.clock().step : -1);
 
   log_info("hvi " + std::string(HVI_VERSION) + ": " + (model.title.empty() ? options.deck : model.title));
@@ -263,6 +314,7 @@ void run(const RunOptions& options, MPI_Comm comm) {
     outputs.write_checkpoint(sim, digest);
     throw;
   }
+  write_impact_metrics(sim, history_path, (fs::path(model.output.dir) / "metrics.csv").string());
   log_info("done: " + std::to_string(sim.clock().step - first_step) + " steps, " +
            std::to_string(sim.neighbour_rebuilds()) + " neighbour-list rebuilds, wall " +
            format_seconds(progress.elapsed()));

@@ -93,6 +93,9 @@ void Simulation::rebuild() {
   double radius = support_ * max_over_ranks(h_max, comm_) + skin_;
   // Total-Lagrangian bonds must stay within the halo however far they stretch.
   if (total_lagrangian()) radius = std::max(radius, max_over_ranks(longest_bond(), comm_) + skin_);
+  // Fragment detection links particles up to eps apart, also across ranks.
+  if (model_.fragments && model_.fragments->eps) radius = std::max(radius, *model_.fragments->eps + skin_);
+  halo_radius_ = radius;
 
   decomposition_.rebuild(p.table, p.n_owned, p.col.position, radius, repartition_needed_);
   repartition_needed_ = false;
@@ -360,6 +363,39 @@ void Simulation::kick(bool final) {
   ledger_.scale = std::max({ledger_.scale, std::abs(ledger_.initial_total), totals_.kinetic, std::abs(totals_.internal),
                             std::abs(totals_.external_work)});
   totals_.energy_error = ledger_.scale > 0.0 ? (totals_.total - ledger_.initial_total) / ledger_.scale : 0.0;
+}
+
+std::vector<BodyTotals> Simulation::body_totals() const {
+  const sph::ParticleSet& p = particles_;
+  const std::size_t bodies = model_.bodies.size();
+  const auto mass = p.f64(p.col.mass), acc = p.f64(p.col.acceleration);
+  const auto body = p.i32(p.col.body);
+  const auto failed = p.u8(p.col.failed);
+  // Per body: force (3), unfailed momentum (3) and mass, all momentum (3) and mass.
+  constexpr int kSums = 11;
+  std::vector<double> sums(kSums * bodies, 0.0);
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    double* s = &sums[kSums * body[i]];
+    const double m = mass[i];
+    for (int c = 0; c < 3; ++c) {
+      s[c] += m * acc[3 * i + c];
+      s[7 + c] += m * velocity_at_step_[3 * i + c];
+      if (!failed[i]) s[3 + c] += m * velocity_at_step_[3 * i + c];
+    }
+    s[10] += m;
+    if (!failed[i]) s[6] += m;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, sums.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, comm_);
+  std::vector<BodyTotals> totals(bodies);
+  for (std::size_t b = 0; b < bodies; ++b) {
+    const double* s = &sums[kSums * b];
+    const bool any_unfailed = s[6] > 0.0;
+    for (int c = 0; c < 3; ++c) {
+      totals[b].contact_force[c] = s[c];
+      totals[b].velocity[c] = any_unfailed ? s[3 + c] / s[6] : s[10] > 0.0 ? s[7 + c] / s[10] : 0.0;
+    }
+  }
+  return totals;
 }
 
 double Simulation::calc_time_step() const {

@@ -10,7 +10,7 @@ namespace hvi::io {
 namespace {
 
 const std::vector<std::string>& extra_names() {
-  static const std::vector<std::string> names{"internal_energy", "stress", "initial_position"};
+  static const std::vector<std::string> names{"internal_energy", "stress", "initial_position", "fragment"};
   return names;
 }
 
@@ -53,11 +53,13 @@ XdmfGrid particle_grid(std::int64_t points, const std::vector<std::string>& extr
   if (wants(extra_fields, "internal_energy")) add("internal_energy", 1);
   if (wants(extra_fields, "stress")) add("stress", 6);
   if (wants(extra_fields, "initial_position")) add("initial_position", 3);
+  if (wants(extra_fields, "fragment")) add("fragment", 1, XdmfNumber::Int64);
   return grid;
 }
 
 XdmfGrid write_particles(H5File& file, const sph::ParticleSet& p, std::span<const double> velocity,
-                         const std::vector<std::string>& extra_fields, int rank) {
+                         const std::vector<std::string>& extra_fields, int rank,
+                         std::span<const std::int64_t> fragment) {
   const std::size_t n = p.n_owned;
   const sph::ParticleColumns& col = p.col;
   write_column<std::uint64_t>(file, "id", p.id(), n, 1);
@@ -101,6 +103,7 @@ XdmfGrid write_particles(H5File& file, const sph::ParticleSet& p, std::span<cons
   }
   if (wants(extra_fields, "initial_position"))
     write_column<double>(file, "initial_position", p.f64(col.initial_position), n, 3);
+  if (wants(extra_fields, "fragment")) write_column<std::int64_t>(file, "fragment", fragment, n, 1);
 
   long long local = static_cast<long long>(n), total = 0;
   MPI_Allreduce(&local, &total, 1, MPI_LONG_LONG, MPI_SUM, file.comm());

@@ -58,16 +58,19 @@ struct PointSet {
   std::span<const double> position;       // [3 rows] owned and ghosts
   std::span<const std::uint64_t> id;      // [rows] global ids, unique
   std::span<const std::uint8_t> failed;   // [rows] or empty (nothing failed)
+  // [rows] or empty (none): rows left out altogether (for example the explosive products of a
+  // simulation): in no link, counted in no total, fragment id -1.
+  std::span<const std::uint8_t> excluded;
   std::span<const double> mass;           // [n_owned] (longer is fine: only owned rows are read)
   std::span<const double> velocity;       // [3 n_owned] or empty (all at rest)
 };
 
 struct FragmentResult {
-  std::vector<std::int64_t> fragment;  // [n_owned] fragment id of each owned row, 0 = dust or noise
+  std::vector<std::int64_t> fragment;  // [n_owned] fragment id of each owned row, 0 = dust or noise, -1 excluded
   std::vector<FragmentRow> table;      // rank 0: every fragment, largest first; other ranks: empty
   // On every rank:
   std::int64_t fragments = 0;          // K
-  std::int64_t particles = 0;          // owned rows over all ranks
+  std::int64_t particles = 0;          // owned rows over all ranks, the excluded ones not counted
   std::int64_t dust_particles = 0;
   double total_mass = 0, dust_mass = 0;
   int merge_rounds = 0;                // halo rounds until the labels were global (fragments.cpp)

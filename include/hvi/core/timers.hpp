@@ -15,6 +15,8 @@ enum class Phase {
   Integrate,          // kick and drift, time step
   Output,             // field outputs, history
   Checkpoint,
+  Fragments,          // fragment detection at field outputs
+  Metrics,            // impact metrics at the end of a run
   Count
 };
 

@@ -229,6 +229,29 @@ struct Initial {
   SourceLocation where;
 };
 
+// ---------------------------------------------------------------- analysis
+// Fragment detection at every field output (DECK.md [fragments], thesis 4.5).
+enum class FragmentMethod { Connectivity, Dbscan };
+struct FragmentSettings {
+  FragmentMethod method = FragmentMethod::Connectivity;
+  std::optional<double> eps;             // link distance; none: 1.2 x the median smoothing length
+  int min_points = 4;                    // dbscan
+  int dust = 2;                          // clusters of fewer particles are dust (fragment 0)
+  bool skip_failed = true;               // failed particles take part in no link
+  std::vector<int> bodies;               // the bodies clustered; resolved: never empty
+  SourceLocation where;
+};
+
+// Impact metrics at the end of a run (DECK.md [metrics], thesis 7.2 and 8.1.5).
+struct MetricsSettings {
+  int impactor = -1;                     // body index, -1: none
+  int target = -1;                       // body index, -1: none
+  // Unit impact direction: given, or resolved from the impactor's initial velocity; set whenever
+  // an impactor or a target is.
+  std::optional<Vec3> direction;
+  SourceLocation where;
+};
+
 // ---------------------------------------------------------------- the whole deck
 struct Model {
   std::string title;
@@ -243,6 +266,8 @@ struct Model {
   std::vector<Boundary> boundaries;
   std::vector<Initial> initials;
   std::vector<Detonation> detonations;
+  std::optional<FragmentSettings> fragments;
+  MetricsSettings metrics;
 
   std::string deck_path;                 // as given on the command line
   // Every file the deck read (the deck itself first, then includes), path -> text. Checkpoints

@@ -47,6 +47,16 @@ struct Totals {
   std::vector<double> wall_force;  // per [[wall]], N
 };
 
+// Per body at t^n (history.csv, metrics.csv).
+struct BodyTotals {
+  // The force the other bodies exert on this one through the particle interactions (thesis 7.2's
+  // surface force): the sum of m a over its particles, in which its internal pairs cancel (Newton's
+  // third law holds pair by pair in the symmetric forms). Walls are not included (wall_force_i).
+  std::array<double, 3> contact_force{0, 0, 0};
+  // Mass-averaged velocity v^n of its unfailed particles (all of them when every one failed).
+  std::array<double, 3> velocity{0, 0, 0};
+};
+
 class Simulation {
  public:
   // A new run (particles of every SPH body of the deck at t = 0), or, given a checkpoint, the run
@@ -70,6 +80,14 @@ class Simulation {
   std::size_t pair_count() const { return list_.pair_count(); }
   // Synchronised velocity v^n of the owned rows, valid after kick() ([3 n_owned]).
   const std::vector<double>& velocity_at_step() const { return velocity_at_step_; }
+
+  // One entry per deck body; valid after kick(). Collective.
+  std::vector<BodyTotals> body_totals() const;
+
+  // The ghosts of the owned rows (owned rows first, then ghosts, as in particles()). Every particle
+  // within halo_reach() of an owned one is among them, with its position and failed flag of t^n.
+  const parallel::HaloPlan& halo() const { return decomposition_.halo(); }
+  double halo_reach() const { return halo_radius_ - skin_; }
 
   // Estimated stable time step of the current state (no relative motion), over all ranks.
   double estimate_time_step() const;
@@ -103,6 +121,7 @@ class Simulation {
   sph::NeighbourList list_;
   double support_ = 2.0;
   double skin_ = 0.0;
+  double halo_radius_ = 0.0;  // of the last rebuild
   bool rebuild_needed_ = true;
   bool repartition_needed_ = true;
   std::int64_t rebuilds_ = 0;

@@ -15,10 +15,12 @@ namespace hvi::io {
 bool is_extra_particle_field(const std::string& name);
 
 // Writes /particles/* for the owned rows. `velocity` is the synchronised velocity v^n of the owned
-// rows; `extra_fields` may name internal_energy, stress, initial_position. Collective. Returns
-// the XDMF description of the grid (datasets relative to the file).
+// rows; `extra_fields` may name internal_energy, stress, initial_position and fragment (then
+// `fragment` holds the fragment id of each owned row). Collective. Returns the XDMF description of
+// the grid (datasets relative to the file).
 XdmfGrid write_particles(H5File& file, const sph::ParticleSet& particles, std::span<const double> velocity,
-                         const std::vector<std::string>& extra_fields, int rank);
+                         const std::vector<std::string>& extra_fields, int rank,
+                         std::span<const std::int64_t> fragment = {});
 
 // The XDMF grid of an output file written by write_particles with `points` particles.
 XdmfGrid particle_grid(std::int64_t points, const std::vector<std::string>& extra_fields);

@@ -1,0 +1,191 @@
+#include "hvi/driver/impact_metrics_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "hvi/analysis/impact_metrics.hpp"
+#include "hvi/core/timers.hpp"
+#include "hvi/driver/fragment_detection.hpp"
+
+namespace hvi::driver {
+
+namespace {
+
+using analysis::Vec3;
+
+struct Metric {
+  std::string name;
+  double value;
+  std::string unit;
+  std::string meaning;
+};
+
+// history.csv as columns by name.
+std::map<std::string, std::vector<double>> read_history(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::vector<double> values;
+    for (std::string cell; std::getline(row, cell, ',');) values.push_back(std::strtod(cell.c_str(), nullptr));
+    if (values.size() != names.size()) continue;  // a truncated row of an interrupted run
+    for (std::size_t k = 0; k < names.size(); ++k) columns[names[k]].push_back(values[k]);
+  }
+  return columns;
+}
+
+// The contact force metrics of every body and the impactor's release time (rank 0).
+std::vector<Metric> history_metrics(const deck::Model& model, const std::string& history) {
+  std::vector<Metric> metrics;
+  const auto columns = read_history(history);
+  for (const deck::Body& body : model.bodies) {
+    const auto it = columns.find("contact_force_" + body.name);
+    if (it == columns.end() || it->second.empty()) continue;
+    metrics.push_back({"contact_force_max_" + body.name, *std::max_element(it->second.begin(), it->second.end()), "N",
+                       "largest force of the other bodies on " + body.name});
+    metrics.push_back({"contact_force_smoothed_max_" + body.name, analysis::smoothed_maximum(it->second), "N",
+                       "min(max f, 1.05 p95(f)) of that force (thesis 7.2.1)"});
+  }
+  const deck::MetricsSettings& m = model.metrics;
+  if (m.impactor >= 0) {
+    const std::string& name = model.bodies[m.impactor].name;
+    const std::vector<double>& time = columns.at("time");
+    std::vector<double> normal(time.size(), 0.0);
+    const char* axes[3] = {"_x", "_y", "_z"};
+    for (int c = 0; c < 3; ++c) {
+      const std::vector<double>& v = columns.at("velocity_" + name + axes[c]);
+      for (std::size_t k = 0; k < normal.size(); ++k) normal[k] += v[k] * (*m.direction)[c];
+    }
+    const auto release = analysis::release_time(time, normal);
+    metrics.push_back({"release_time", release.value_or(std::numeric_limits<double>::quiet_NaN()), "s",
+                       "when the impactor's velocity along the impact direction changes sign (nan: never)"});
+  }
+  return metrics;
+}
+
+std::vector<std::uint8_t> rows_of_body(const sph::ParticleSet& p, int body, bool unfailed_only) {
+  const auto b = p.i32(p.col.body);
+  const auto failed = p.u8(p.col.failed);
+  std::vector<std::uint8_t> selected(p.n_owned);
+  for (std::size_t i = 0; i < p.n_owned; ++i) selected[i] = b[i] == body && !(unfailed_only && failed[i]);
+  return selected;
+}
+
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
+// The impactor's largest remaining piece: its largest fragment, clustered on its own.
+std::vector<Metric> impactor_metrics(const Simulation& sim) {
+  const deck::Model& model = sim.model();
+  const deck::MetricsSettings& m = model.metrics;
+  const sph::ParticleSet& p = sim.particles();
+  const Vec3 d = *m.direction;
+  const deck::FragmentSettings clustering = model.fragments.value_or(deck::FragmentSettings{});
+  const DetectedFragments found = detect_fragments(sim, clustering, {m.impactor});
+  std::vector<std::uint8_t> largest(p.n_owned);
+  for (std::size_t i = 0; i < p.n_owned; ++i) largest[i] = found.result.fragment[i] == 1;
+  const auto position = p.f64(p.col.position), initial = p.f64(p.col.initial_position);
+  const analysis::RigidMotion piece =
+      analysis::rigid_motion(position, sim.velocity_at_step(), p.f64(p.col.mass), largest, sim.comm());
+  const auto initial_extent = analysis::extent_along(initial, rows_of_body(p, m.impactor, false), d, sim.comm());
+  const auto final_extent = analysis::extent_along(position, largest, d, sim.comm());
+  double impactor_mass = 0.0;
+  {
+    const auto mass = p.f64(p.col.mass);
+    const auto all = rows_of_body(p, m.impactor, false);
+    for (std::size_t i = 0; i < p.n_owned; ++i) impactor_mass += all[i] ? mass[i] : 0.0;
+    MPI_Allreduce(MPI_IN_PLACE, &impactor_mass, 1, MPI_DOUBLE, MPI_SUM, sim.comm());
+  }
+  const double degrees = 180.0 / std::numbers::pi;
+  const bool any = piece.particles > 0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return {
+      {"release_velocity", any ? -dot(piece.velocity, d) : nan, "m/s",
+       "velocity of the impactor's largest fragment against the impact direction (rebound > 0)"},
+      {"length_reduction", any ? (initial_extent[1] - initial_extent[0]) - (final_extent[1] - final_extent[0]) : nan,
+       "m", "initial length of the impactor along the impact direction minus that of its largest fragment"},
+      {"largest_fragment_mass", piece.mass, "kg", "mass of the impactor's largest fragment"},
+      {"largest_fragment_mass_fraction", impactor_mass > 0.0 ? piece.mass / impactor_mass : nan, "1",
+       "its share of the impactor's mass"},
+      {"residual_velocity", any ? norm(piece.velocity) : nan, "m/s", "speed of the impactor's largest fragment"},
+      {"deflection_angle", any ? degrees * analysis::angle_to(piece.velocity, d) : nan, "deg",
+       "angle between its velocity and the impact direction"},
+      {"rotation_rate", any ? norm(piece.angular_velocity) : nan, "rad/s", "its angular speed |I^-1 L|"},
+      {"fragment_eps", found.eps, "m", "link distance of the clustering that found it"},
+  };
+}
+
+// Crater and bulge of the target from the displacements of its unfailed particles that started on
+// its impacted (front) and opposite (rear) faces.
+std::vector<Metric> target_metrics(const Simulation& sim) {
+  const deck::Model& model = sim.model();
+  const deck::MetricsSettings& m = model.metrics;
+  const sph::ParticleSet& p = sim.particles();
+  const Vec3 d = *m.direction;
+  const auto position = p.f64(p.col.position), initial = p.f64(p.col.initial_position);
+  const auto spacing = p.f64(p.col.spacing);
+  const auto all = rows_of_body(p, m.target, false), unfailed = rows_of_body(p, m.target, true);
+  const auto extent = analysis::extent_along(initial, all, d, sim.comm());
+  const double face = 0.5 * model.bodies[m.target].spacing;
+  double depth[2] = {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    if (!unfailed[i]) continue;
+    const Vec3 x0{initial[3 * i], initial[3 * i + 1], initial[3 * i + 2]};
+    const double s0 = dot(x0, d);
+    const double u = dot({position[3 * i] - x0[0], position[3 * i + 1] - x0[1], position[3 * i + 2] - x0[2]}, d);
+    if (s0 <= extent[0] + std::max(face, 0.5 * spacing[i])) depth[0] = std::max(depth[0], u);
+    if (s0 >= extent[1] - std::max(face, 0.5 * spacing[i])) depth[1] = std::max(depth[1], u);
+  }
+  MPI_Allreduce(MPI_IN_PLACE, depth, 2, MPI_DOUBLE, MPI_MAX, sim.comm());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double crater = std::isfinite(depth[0]) ? depth[0] : nan, bulge = std::isfinite(depth[1]) ? depth[1] : nan;
+  return {
+      {"crater_depth", crater, "m", "largest displacement along the impact direction of the target's front face"},
+      {"bulge", bulge, "m", "largest displacement along the impact direction of its rear face (plate bending)"},
+      {"depth_of_penetration", crater - bulge, "m", "crater depth minus bulge (STANAG, thesis 2.1)"},
+  };
+}
+
+void write_csv(const std::string& path, const std::vector<Metric>& metrics) {
+  std::ofstream out(path, std::ios::trunc);
+  out << "metric,value,unit,meaning\n";
+  char number[32];
+  for (const Metric& metric : metrics) {
+    std::snprintf(number, sizeof number, "%.10e", metric.value);
+    out << metric.name << ',' << number << ',' << metric.unit << ",\"" << metric.meaning << "\"\n";
+  }
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace
+
+void write_impact_metrics(const Simulation& sim, const std::string& history, const std::string& path) {
+  ScopedPhase phase(Phase::Metrics);
+  int rank = 0;
+  MPI_Comm_rank(sim.comm(), &rank);
+  const deck::Model& model = sim.model();
+  std::vector<Metric> metrics;
+  if (rank == 0) metrics = history_metrics(model, history);
+  if (model.metrics.impactor >= 0)
+    for (Metric& metric : impactor_metrics(sim)) metrics.push_back(std::move(metric));
+  if (model.metrics.target >= 0)
+    for (Metric& metric : target_metrics(sim)) metrics.push_back(std::move(metric));
+  if (rank == 0) write_csv(path, metrics);
+}
+
+}  // namespace hvi::driver
