@@ -1,5 +1,7 @@
 // Shapes (DECK.md "Shapes"): a body's `shape`, or the `region` of a [[boundary]] / [[initial]].
 #include <algorithm>
+#include <filesystem>
+#include <limits>
 
 #include "sections.hpp"
 
@@ -7,11 +9,14 @@ namespace hvi::deck::detail {
 
 namespace {
 
-// The plates of thesis 4.4.2 and chapter 9 are in the deck contract but not generated yet.
+// The hybrid and perforated plates of thesis 4.4.2 and chapter 9 are in the deck contract but not
+// generated yet. plate_with_hole and mesh_file are hexahedral meshes (geometry/hex_mesh_*.hpp).
 const std::vector<Option<ShapeKind>> kBodyShapes = {
-    {"box", ShapeKind::Box},           {"cylinder", ShapeKind::Cylinder}, {"sphere", ShapeKind::Sphere},
-    {"revolved", ShapeKind::Revolved}, {"plate_with_hole", std::nullopt}, {"hybrid_plate", std::nullopt},
-    {"perforated_plate", std::nullopt}};
+    {"box", ShapeKind::Box},           {"cylinder", ShapeKind::Cylinder},
+    {"sphere", ShapeKind::Sphere},     {"revolved", ShapeKind::Revolved},
+    {"plate_with_hole", ShapeKind::PlateWithHole}, {"mesh_file", ShapeKind::MeshFile},
+    {"hybrid_plate", std::nullopt},    {"perforated_plate", std::nullopt}};
+const std::vector<Option<MeshFormat>> kMeshFormats = {{"gmsh", MeshFormat::Gmsh}, {"lsdyna", MeshFormat::LsDyna}};
 // A region ([[boundary]], [[initial]]) is one of the simple solids.
 const std::vector<Option<ShapeKind>> kRegionShapes = {
     {"box", ShapeKind::Box}, {"cylinder", ShapeKind::Cylinder}, {"sphere", ShapeKind::Sphere}};
@@ -68,13 +73,57 @@ void parse_revolved(const TableReader& r, Shape& shape) {
   shape.axis = r.optional_direction("axis").value_or(shape.axis);
 }
 
+// A rectangular plate with a central hole (thesis 4.4.2), meshed with a bias towards the edges.
+void parse_plate_with_hole(const TableReader& r, Shape& shape) {
+  r.reject_unknown_keys({"kind", "size", "thickness", "hole_radius", "center", "normal", "bias", "radial_elements",
+                         "layers"});
+  const auto size = r.optional_numbers<2>("size");
+  if (!size) r.fail_missing("size");
+  if (!((*size)[0] > 0) || !((*size)[1] > 0))
+    r.fail("size", "both in-plane sizes must be > 0, got [" + format_number((*size)[0]) + ", " +
+                       format_number((*size)[1]) + "]");
+  shape.size = *size;
+  shape.thickness = r.number("thickness", Range::above(0));
+  const double half_side = 0.5 * std::min(shape.size[0], shape.size[1]);
+  shape.hole_radius = r.number("hole_radius", Range::above(0));
+  if (!(shape.hole_radius < half_side))
+    r.fail("hole_radius", "must be smaller than half the plate's smaller side (" + format_number(half_side) +
+                              "), got " + format_number(shape.hole_radius));
+  shape.center = r.optional_vec3("center").value_or(shape.center);
+  shape.axis = r.optional_direction("normal").value_or(shape.axis);
+  if (r.has("bias") && r.has("radial_elements"))
+    r.fail("radial_elements", "give either bias or radial_elements, not both");
+  shape.bias = r.optional_number("bias", Range::at_least(1)).value_or(shape.bias);
+  if (const auto count = r.optional_integer("radial_elements", Range::closed(1, 1e6)))
+    shape.radial_elements = static_cast<int>(*count);
+  if (const auto count = r.optional_integer("layers", Range::closed(1, 1e6))) shape.layers = static_cast<int>(*count);
+}
+
+// A hexahedral mesh from a file; the format follows the extension unless `format` says it.
+void parse_mesh_file(const TableReader& r, Shape& shape) {
+  r.reject_unknown_keys({"kind", "file", "format"});
+  const std::filesystem::path file = r.string("file");
+  shape.mesh_file = file.is_absolute() ? file.string() : (std::filesystem::path(r.file()).parent_path() / file).string();
+  if (const auto format = r.optional_choice("format", kMeshFormats)) {
+    shape.mesh_format = *format;
+    return;
+  }
+  const std::string extension = file.extension().string();
+  if (extension == ".msh") shape.mesh_format = MeshFormat::Gmsh;
+  else if (extension == ".k" || extension == ".key" || extension == ".dyn") shape.mesh_format = MeshFormat::LsDyna;
+  else
+    r.fail("file", "cannot tell the mesh format from the extension '" + extension +
+                       "': give format = \"gmsh\" or \"lsdyna\"");
+}
+
 }  // namespace
 
 Shape parse_shape(const TableReader& r, ShapeUse use) {
   // A misspelt 'kind' is checked against every shape key so that it gets its hint.
   if (!r.has("kind"))
     r.reject_unknown_keys(
-        {"kind", "min", "max", "radius", "length", "base", "axis", "inner_radius", "center", "profile"});
+        {"kind", "min", "max", "radius", "length", "base", "axis", "inner_radius", "center", "profile", "size",
+         "thickness", "hole_radius", "normal", "bias", "radial_elements", "layers", "file", "format"});
   Shape shape;
   shape.kind = r.choice("kind", use == ShapeUse::Body ? kBodyShapes : kRegionShapes);
   shape.where = r.location();
@@ -90,6 +139,12 @@ Shape parse_shape(const TableReader& r, ShapeUse use) {
       break;
     case ShapeKind::Revolved:
       parse_revolved(r, shape);
+      break;
+    case ShapeKind::PlateWithHole:
+      parse_plate_with_hole(r, shape);
+      break;
+    case ShapeKind::MeshFile:
+      parse_mesh_file(r, shape);
       break;
   }
   return shape;
@@ -119,6 +174,14 @@ std::pair<double, std::string> smallest_dimension(const Shape& shape) {
       if (length < 2.0 * widest) return {length, "the profile's length"};
       return {2.0 * widest, "the profile's largest diameter"};
     }
+    case ShapeKind::PlateWithHole: {
+      const double ligament = 0.5 * std::min(shape.size[0], shape.size[1]) - shape.hole_radius;
+      if (ligament < shape.thickness) return {ligament, "the plate's ligament between hole and edge"};
+      return {shape.thickness, "the plate's thickness"};
+    }
+    case ShapeKind::MeshFile:
+      // The file sets the element sizes: any spacing goes.
+      return {std::numeric_limits<double>::infinity(), "the mesh file"};
   }
   return {0.0, ""};
 }

@@ -167,7 +167,8 @@ struct Material {
 };
 
 // ---------------------------------------------------------------- geometry
-enum class ShapeKind { Box, Cylinder, Sphere, Revolved };
+enum class ShapeKind { Box, Cylinder, Sphere, Revolved, PlateWithHole, MeshFile };
+enum class MeshFormat { Gmsh, LsDyna };  // mesh_file: Gmsh .msh 4.1 ASCII, LS-DYNA keyword
 struct Shape {
   ShapeKind kind = ShapeKind::Box;
   Vec3 min{0, 0, 0}, max{0, 0, 0};       // box
@@ -175,9 +176,21 @@ struct Shape {
   double inner_radius = 0.0;             // cylinder: a tube when > 0
   double length = 0.0;                   // cylinder
   Vec3 base{0, 0, 0};                    // cylinder, revolved: centre of the start face / profile origin
-  Vec3 axis{0, 0, 1};                    // cylinder, revolved: unit vector (normalised by the parser)
-  Vec3 center{0, 0, 0};                  // sphere
+  Vec3 axis{0, 0, 1};                    // cylinder, revolved: unit vector (normalised by the parser);
+                                         // plate_with_hole: the plate's unit normal
+  Vec3 center{0, 0, 0};                  // sphere; plate_with_hole: centre of the plate (mid-thickness)
   std::vector<std::array<double, 2>> profile;  // revolved: (axial position, radius), axial increasing
+  // plate_with_hole (thesis 4.4.2): a plate of in-plane size[0] x size[1] (along e1, e2 of the axis
+  // frame of the normal, axis_frame.hpp) and `thickness`, with a central hole of `hole_radius`.
+  std::array<double, 2> size{0, 0};
+  double thickness = 0.0;
+  double hole_radius = 0.0;
+  double bias = 1.1;                     // ratio of neighbouring element depths along a radial line
+  std::optional<int> radial_elements;    // elements along each radial line (instead of bias)
+  std::optional<int> layers;             // elements through the thickness (default thickness / spacing)
+  // mesh_file: a hexahedral mesh made elsewhere (path resolved against the deck's folder).
+  std::string mesh_file;
+  MeshFormat mesh_format = MeshFormat::Gmsh;
   SourceLocation where;
 };
 

@@ -1,0 +1,38 @@
+#pragma once
+// Hexahedral meshes of the deck's shapes (DESIGN.md geometry layer, thesis 4.4.2). Every generator
+// builds its blocks so that shared nodes are one node by construction (no tolerance search), and
+// every element has positive Jacobians at its 8 corners. `spacing` is the target element edge.
+//
+//   box              structured nx x ny x nz, n = max(1, round(edge / spacing))
+//   cylinder         O-grid ("butterfly") section: a square core plus 4 blocks out to the circle, so
+//                    no element is wedge-shaped on the axis; extruded along `axis` from `base`
+//   tube             (cylinder with inner_radius > 0) radial x circumferential x axial
+//   sphere           cubed sphere: a central cube plus 6 blocks out to the sphere
+//   revolved         the cylinder's O-grid in every axial slab, scaled to the profile's radius; the
+//                    radius is held at least kRevolvedMinRadiusFraction x min(spacing, largest radius)
+//                    so a pointed tip ends in a small flat face instead of collapsed elements
+//   plate_with_hole  thesis 4.4.2: radial lines from the hole through the plate's corners, the first
+//                    ring `spacing` deep, element depths growing geometrically outwards, extruded
+//                    through the thickness
+#include "hvi/deck/model.hpp"
+#include "hvi/geometry/hex_mesh.hpp"
+
+namespace hvi::geometry {
+
+// revolved: smallest radius of a section, as a fraction of min(spacing, largest profile radius).
+// Where the profile comes closer to the axis the mesh is that much fatter; the volume this adds is
+// below pi (fraction x spacing)^2 x the axial length concerned.
+inline constexpr double kRevolvedMinRadiusFraction = 0.25;
+
+HexMesh mesh_box(const deck::Shape& box, double spacing);
+HexMesh mesh_cylinder(const deck::Shape& cylinder, double spacing);  // a tube when inner_radius > 0
+HexMesh mesh_sphere(const deck::Shape& sphere, double spacing);
+HexMesh mesh_revolved(const deck::Shape& revolved, double spacing);
+HexMesh mesh_plate_with_hole(const deck::Shape& plate, double spacing);
+
+// The mesh of an FE body: its shape meshed with body.spacing, or the shape's mesh file read
+// (hex_mesh_import.hpp). Throws InputError at body.where for a spacing that is not positive and for
+// meshes with a non-positive corner Jacobian.
+HexMesh generate_hex_mesh(const deck::Body& body);
+
+}  // namespace hvi::geometry
