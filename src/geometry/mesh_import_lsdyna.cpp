@@ -70,6 +70,8 @@ class KeywordReader {
     if (name.back() == '+' || name.back() == '%' || (words.size() > 1 && (words[1] == "+" || words[1] == "%")) ||
         (name == "*KEYWORD" && card.find("LONG=Y") != std::string::npos))
       text_.fail("the long (20-column) keyword format is not supported: write the mesh in the standard format");
+    if (name == "*KEYWORD" && card.find("I10=Y") != std::string::npos)
+      text_.fail("the I10 (10-column id) keyword format is not supported: write the mesh in the standard format");
     if (name.rfind("*INCLUDE", 0) == 0) text_.fail(name + " is not supported: give the whole mesh in one file");
     if (name == "*NODE") return Block::Node;
     if (name == "*ELEMENT_SOLID") return Block::Solid;

@@ -131,6 +131,9 @@ TEST(MeshImport, LsDynaErrorsNameTheLine) {
 *KEYWORD LONG=Y
 )", 1, "long (20-column) keyword format"});
   expect_bad(hvi::geometry::parse_lsdyna_keyword, {R"(
+*KEYWORD I10=Y
+)", 1, "I10 (10-column id) keyword format"});
+  expect_bad(hvi::geometry::parse_lsdyna_keyword, {R"(
 *KEYWORD
 *NODE
        1             0.0             0.0             0.0

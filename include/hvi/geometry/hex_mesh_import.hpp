@@ -8,8 +8,8 @@
 //     other sections ($Entities, $PhysicalNames, ...) are skipped.
 //   LS-DYNA keyword: *NODE (nid I8, x y z E16, as LS-DYNA writes them; or comma-separated) and
 //     *ELEMENT_SOLID (eid pid n1..n8 in I8 on one card, or eid pid on the first card and the nodes on a
-//     second); other keywords are skipped. Repeated nodes (degenerate wedges, tetrahedra) and the long
-//     format (I20 / E20) are rejected.
+//     second); other keywords are skipped. Repeated nodes (degenerate wedges, tetrahedra), the long
+//     format (I20 / E20) and the I10 format are rejected.
 #include <string>
 
 #include "hvi/deck/model.hpp"
