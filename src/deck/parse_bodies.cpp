@@ -5,8 +5,7 @@ namespace hvi::deck::detail {
 
 namespace {
 
-// FEM bodies are in the deck contract; the solver does not have them yet.
-const std::vector<Option<Method>> kMethods = {{"sph", Method::Sph}, {"fem", std::nullopt}};
+const std::vector<Option<Method>> kMethods = {{"sph", Method::Sph}, {"fem", Method::Fem}};
 const std::vector<Option<Distribution>> kDistributions = {{"lattice", Distribution::Lattice},
                                                           {"cylindrical", Distribution::Cylindrical}};
 
@@ -19,6 +18,12 @@ Body parse_body(const TableReader& entry, const std::vector<std::string>& materi
   body.method = entry.optional_choice("method", kMethods).value_or(body.method);
   body.spacing = entry.number("spacing", Range::above(0));
   body.shape = parse_shape(entry.table("shape"), ShapeUse::Body);
+  // Meshes only: the particle generators fill closed analytic shapes.
+  if (body.method == Method::Sph &&
+      (body.shape.kind == ShapeKind::PlateWithHole || body.shape.kind == ShapeKind::MeshFile))
+    entry.fail("shape", std::string("shape kind \"") +
+                            (body.shape.kind == ShapeKind::PlateWithHole ? "plate_with_hole" : "mesh_file") +
+                            "\" is a hexahedral mesh: it needs method = \"fem\"");
   body.distribution = entry.optional_choice("distribution", kDistributions).value_or(body.distribution);
   if (body.distribution == Distribution::Cylindrical && body.shape.kind == ShapeKind::Box)
     entry.fail("distribution", "\"cylindrical\" (thesis 4.4.1) needs a cylinder, sphere or revolved shape; "

@@ -39,7 +39,9 @@ SolidOfRevolution::SolidOfRevolution(const deck::Shape& shape)
         z_end_ = profile_.back()[0];
       }
       break;
-    case deck::ShapeKind::Box: break;
+    case deck::ShapeKind::Box:
+    case deck::ShapeKind::PlateWithHole:
+    case deck::ShapeKind::MeshFile: break;  // not solids of revolution
   }
 }
 

@@ -35,6 +35,7 @@ std::string deck_with_shape(const std::string& shape, const std::string& spacing
          "[[body]]\n"
          "name = \"plate\"\n"
          "material = \"steel\"\n"
+         "method = \"fem\"\n"
          "spacing = " + spacing + "\n"
          "shape = " + shape + "\n";
 }
@@ -43,7 +44,7 @@ Model parse_shape_deck(const std::string& shape, const std::string& deck_path = 
   return parse_deck(deck_path, memory_reader({{deck_path, deck_with_shape(shape)}}));
 }
 
-// Expects an InputError at line 15, at the column where `at` starts in "shape = <shape>".
+// Expects an InputError at line 16, at the column where `at` starts in "shape = <shape>".
 void expect_shape_error(const std::string& shape, const std::string& at, const std::string& key,
                         const std::string& message, const std::string& spacing = "1e-3") {
   try {
@@ -52,7 +53,7 @@ void expect_shape_error(const std::string& shape, const std::string& at, const s
   } catch (const InputError& error) {
     const std::string line = "shape = " + shape;
     EXPECT_EQ(error.where().file, "deck.toml");
-    EXPECT_EQ(error.where().line, 15) << error.what();
+    EXPECT_EQ(error.where().line, 16) << error.what();
     EXPECT_EQ(error.where().column, static_cast<int>(line.find(at)) + 1) << error.what();
     EXPECT_EQ(error.key(), key) << error.what();
     EXPECT_NE(error.message().find(message), std::string::npos) << error.what();
@@ -120,7 +121,7 @@ TEST(DeckMeshShapes, SpacingCoarserThanThePlate) {
       parse_deck("deck.toml", memory_reader({{"deck.toml", deck_with_shape(shape, "0.03")}}));
       ADD_FAILURE() << "no InputError";
     } catch (const InputError& error) {
-      EXPECT_EQ(error.where().line, 14) << error.what();
+      EXPECT_EQ(error.where().line, 15) << error.what();
       EXPECT_EQ(error.where().column, 11) << error.what();
       EXPECT_EQ(error.key(), "body.spacing");
       EXPECT_NE(error.message().find(std::string("is larger than ") + what), std::string::npos) << error.what();
