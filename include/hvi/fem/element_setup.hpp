@@ -1,0 +1,23 @@
+#pragma once
+// Setting up elements on their initial mesh, and the lumped nodal mass (thesis 3.2.12 with the
+// row-sum lumping of the explicit method: each element's mass rho0 V0 in equal eighths on its nodes).
+#include <cstddef>
+#include <span>
+
+#include "hvi/fem/element_set.hpp"
+#include "hvi/material/material_model.hpp"
+
+namespace hvi::fem {
+
+// For rows [0, n_owned) with connectivity, id and material already set: reference volume V0 = V(x^0),
+// mass rho0 V0, material points at rho0 and room temperature (explosives with their detonation
+// energy, unburnt, lighting time left at +inf for the driver to set), initial damage from the global
+// id, the sound speed. Elements with a non-positive initial volume are marked kErodedInverted;
+// returns how many (a bad mesh the caller should report).
+std::size_t initialize_elements(ElementSet& elements, std::span<const double> node_position,
+                                std::span<const material::MaterialModel> materials);
+
+// node_mass[n] += mass / 8 for every node of every active element in rows [0, n_owned).
+void calc_lumped_mass_for_nodes(const ElementSet& elements, std::span<double> node_mass);
+
+}  // namespace hvi::fem

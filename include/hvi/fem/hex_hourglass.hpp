@@ -1,0 +1,50 @@
+#pragma once
+// Hourglass control of the one-point hexahedron (Flanagan & Belytschko 1981; thesis 3.2.4: "stabilisation
+// terms can retain the original rank"). One-point integration sees only the mean gradient B, so the
+// four hourglass patterns of nodal velocity (per axis) produce no strain and no resisting force. They
+// are spanned by the base vectors
+//   Gamma_1 = eta zeta,  Gamma_2 = zeta xi,  Gamma_3 = xi eta,  Gamma_4 = xi eta zeta
+// evaluated at the nodes. On a distorted element a linear velocity field has components along Gamma, so
+// the resisted patterns are the orthogonalised shape vectors
+//   gamma_alpha,I = Gamma_alpha,I - (1/V) (sum_J Gamma_alpha,J x_iJ) B_iI
+// which are exactly orthogonal to every linear field (sum_I gamma_I = 0 and sum_I gamma_I x_jI = 0):
+// the patch test holds and rigid motions produce no hourglass force.
+//
+// Generalised hourglass velocities and forces, 12 per element, index 4 i + alpha (axis i, mode alpha):
+//   g_i,alpha = sum_I v_iI gamma_alpha,I,      f_iI = -sum_alpha Q_i,alpha gamma_alpha,I.
+// Viscous form (LS-DYNA types 2/3): Q = a_v g with a_v = coefficient rho c V^(2/3) / 4.
+// Stiffness form (LS-DYNA types 4/5): Q^(n+1) = Q^n + a_s g dt with a_s = coefficient rho c^2 V^(1/3) / 4,
+//   i.e. the viscous coefficient at the element's frequency c / V^(1/3); Q is stored per element in the
+//   global frame (not rotated with the element).
+// On a cube of edge h, gamma = Gamma and a_v is LS-DYNA's type-1 scaling.
+#include "hvi/fem/hex_geometry.hpp"
+
+namespace hvi::fem {
+
+inline constexpr int kHourglassModes = 4;
+inline constexpr int kHourglassComponents = 12;
+
+inline constexpr double kHourglassBase[4][8] = {
+    {1, 1, -1, -1, -1, -1, 1, 1},   // eta zeta
+    {1, -1, -1, 1, -1, 1, 1, -1},   // zeta xi
+    {1, -1, 1, -1, 1, -1, 1, -1},   // xi eta
+    {-1, 1, -1, 1, 1, -1, 1, -1}};  // xi eta zeta
+
+struct HourglassShape {
+  double gamma[4][8];
+};
+
+// gamma from the coordinates, B and V of the same configuration.
+void calc_hourglass_shape(const HexVectors& x, const HexVectors& B, double volume, HourglassShape& shape);
+
+// g[4 i + alpha] = sum_I v_iI gamma_alpha,I.
+void calc_hourglass_rates(const HourglassShape& shape, const HexVectors& v, double* g);
+
+// f_iI -= sum_alpha Q[4 i + alpha] gamma_alpha,I.
+void add_hourglass_forces(const HourglassShape& shape, const double* Q, HexVectors& f);
+
+// a_v and a_s above.
+double viscous_hourglass_scale(double coefficient, double density, double sound_speed, double volume);
+double stiffness_hourglass_scale(double coefficient, double density, double sound_speed, double volume);
+
+}  // namespace hvi::fem

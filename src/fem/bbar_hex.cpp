@@ -1,0 +1,103 @@
+// The selectively reduced (B-bar, mean dilatation) hexahedron of thesis 3.2.4: the deviatoric part
+// is integrated at the 2x2x2 Gauss points, the volumetric part with the element's mean dilatation
+//   tr Lbar = (1/V) integral of div v = (1/V) sum_I v_I . B_I,
+// so that each Gauss point g takes Lbar_g = L_g + (tr Lbar - tr L_g) I / 3 and the element has one
+// density m / V. Incompressible (plastic) flow then costs one constraint per element instead of
+// eight, which is what removes volumetric locking; full integration leaves no hourglass modes.
+// The forces follow from the power sum_g w_g J_g sigma_g : Lbar_g:
+//   f_I = -sum_g w_g J_g s_g grad N_I(g) + (pbar + q) B_I,  pbar = (1/V) sum_g w_g J_g p_g,
+// with B_I = sum_g w_g J_g grad N_I(g) the exact volume gradient (2x2x2 Gauss integrates det J of a
+// trilinear element exactly). Weights w_g are 1.
+#include <algorithm>
+#include <cmath>
+
+#include "element_kernels.hpp"
+#include "hvi/fem/bulk_viscosity.hpp"
+#include "hvi/fem/hex_kinematics.hpp"
+
+namespace hvi::fem {
+
+namespace {
+
+struct GaussGradients {
+  HexVectors grad[8];
+  double det[8];
+  double volume = 0.0;
+  bool positive = true;  // every det J_g > 0
+};
+
+void calc_gauss_gradients(const HexVectors& x, GaussGradients& G) {
+  G.volume = 0.0;
+  G.positive = true;
+  for (int g = 0; g < 8; ++g) {
+    const double a = kGaussAbscissa;
+    G.det[g] = shape_gradient_at(x, a * kHexXi[g], a * kHexEta[g], a * kHexZeta[g], G.grad[g]);
+    G.positive = G.positive && G.det[g] > 0.0;
+    G.volume += G.det[g];
+  }
+}
+
+}  // namespace
+
+ElementOutcome calc_bbar_hex(const ElementStep& step, const ElementArrays& a, std::size_t e) {
+  ElementOutcome out;
+  GaussGradients mid, now;
+  calc_gauss_gradients(step.x_mid, mid);
+  calc_gauss_gradients(step.x, now);
+  if (!mid.positive || !now.positive) {
+    out.inverted = true;
+    return out;
+  }
+  double L[8][9];
+  double mean_trace = 0.0;
+  for (int g = 0; g < 8; ++g) {
+    calc_velocity_gradient(mid.grad[g], step.v, 1.0, L[g]);
+    mean_trace += mid.det[g] * (L[g][0] + L[g][4] + L[g][8]);
+  }
+  mean_trace /= mid.volume;
+  for (int g = 0; g < 8; ++g) {
+    const double shift = (mean_trace - (L[g][0] + L[g][4] + L[g][8])) / 3.0;
+    L[g][0] += shift;
+    L[g][4] += shift;
+    L[g][8] += shift;
+  }
+
+  const double volume = now.volume;
+  const double density = a.mass[e] / volume;
+  const double length = characteristic_length(step.x, volume);
+  const deck::FemSettings& fem = step.settings;
+  const double q = bulk_viscosity(fem.bulk_linear, fem.bulk_quadratic, density, a.sound_speed[e], length, mean_trace);
+
+  HexVectors B{};
+  for (int I = 0; I < 8; ++I) out.force.x[I] = out.force.y[I] = out.force.z[I] = 0.0;
+  double c = 0.0, mean_pressure = 0.0;
+  bool all_failed = true;
+  for (int g = 0; g < 8; ++g) {
+    const std::size_t k = 8 * e + g;
+    c = std::max(c, advance_material_point(a, k, step, L[g], density, q, length, a.lighting_time[e]));
+    const double* s = a.stress_dev + 6 * k;
+    const double deviator[6] = {s[0], s[1], s[2], s[3], s[4], s[5]};
+    add_stress_forces(now.grad[g], deviator, now.det[g], out.force);
+    mean_pressure += now.det[g] * a.pressure[k];
+    for (int I = 0; I < 8; ++I) {
+      B.x[I] += now.det[g] * now.grad[g].x[I];
+      B.y[I] += now.det[g] * now.grad[g].y[I];
+      B.z[I] += now.det[g] * now.grad[g].z[I];
+    }
+    all_failed = all_failed && a.failed[k] != 0;
+    out.plastic_strain += a.plastic_strain[k] / 8.0;
+  }
+  const double p = mean_pressure / volume + q;
+  const double isotropic[6] = {-p, -p, -p, 0.0, 0.0, 0.0};
+  add_stress_forces(B, isotropic, 1.0, out.force);
+
+  out.time_step = element_time_step(fem.bulk_linear, fem.bulk_quadratic, c, length, mean_trace);
+  out.failed = all_failed;
+  a.volume[e] = volume;
+  a.sound_speed[e] = c;
+  a.bulk_viscosity[e] = q;
+  a.time_step[e] = out.time_step;
+  return out;
+}
+
+}  // namespace hvi::fem

@@ -1,0 +1,79 @@
+#include "hvi/fem/element_forces.hpp"
+
+#include <cmath>
+
+#include "element_kernels.hpp"
+
+namespace hvi::fem {
+
+namespace {
+
+bool finite_forces(const HexVectors& f) {
+  double sum = 0.0;
+  for (int I = 0; I < 8; ++I) sum += f.x[I] + f.y[I] + f.z[I];
+  return std::isfinite(sum);
+}
+
+std::uint8_t erosion_reasons(const ElementOutcome& out, const ErosionLimits& limits) {
+  if (out.inverted || !finite_forces(out.force) || !std::isfinite(out.time_step)) return kErodedInverted;
+  std::uint8_t reasons = 0;
+  if (limits.erode_failed && out.failed) reasons |= kErodedFailed;
+  if (out.plastic_strain > limits.max_plastic_strain) reasons |= kErodedPlasticStrain;
+  if (out.time_step < limits.min_time_step) reasons |= kErodedTimeStep;
+  return reasons;
+}
+
+}  // namespace
+
+ElementForceResult calc_forces_for_elements(const ElementForceInput& in, ElementSet& elements,
+                                            std::span<double> node_force) {
+  ElementForceResult result;
+  const ElementArrays arrays = ElementArrays::of(elements);
+  const std::int64_t* conn = elements.connectivity().data();
+  const std::int32_t* material = elements.i32(elements.col.material).data();
+  std::uint8_t* eroded = elements.u8(elements.col.eroded).data();
+  const double* X = in.node_position.data();
+  const double* V = in.node_velocity.data();
+  double* F = node_force.data();
+  const bool bbar = elements.formulation() == ElementFormulation::BBar;
+  const double half_dt = 0.5 * in.dt;
+
+  HexVectors x, x_mid, v;
+  for (std::size_t e = in.first; e < in.last; ++e) {
+    if (eroded[e]) continue;
+    const std::int64_t* nodes = conn + 8 * e;
+    for (int I = 0; I < 8; ++I) {
+      const std::int64_t n = 3 * nodes[I];
+      x.x[I] = X[n];
+      x.y[I] = X[n + 1];
+      x.z[I] = X[n + 2];
+      v.x[I] = V[n];
+      v.y[I] = V[n + 1];
+      v.z[I] = V[n + 2];
+      x_mid.x[I] = x.x[I] - half_dt * v.x[I];
+      x_mid.y[I] = x.y[I] - half_dt * v.y[I];
+      x_mid.z[I] = x.z[I] - half_dt * v.z[I];
+    }
+    const ElementStep step{x, x_mid, v, in.dt, in.time, in.materials[material[e]], in.settings};
+    const ElementOutcome out = bbar ? calc_bbar_hex(step, arrays, e) : calc_one_point_hex(step, arrays, e);
+    if (const std::uint8_t reasons = erosion_reasons(out, in.erosion)) {
+      eroded[e] = reasons;
+      ++result.newly_eroded;
+      continue;
+    }
+    for (int I = 0; I < 8; ++I) {
+      const std::int64_t n = 3 * nodes[I];
+      F[n] += out.force.x[I];
+      F[n + 1] += out.force.y[I];
+      F[n + 2] += out.force.z[I];
+    }
+    result.hourglass_work += out.hourglass_work;
+    if (out.time_step < result.min_time_step) {
+      result.min_time_step = out.time_step;
+      result.min_time_step_element = static_cast<std::int64_t>(e);
+    }
+  }
+  return result;
+}
+
+}  // namespace hvi::fem

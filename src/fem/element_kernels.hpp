@@ -1,0 +1,55 @@
+#pragma once
+// The per-element kernels behind calc_forces_for_elements (element_forces.hpp): one-point and B-bar
+// hexahedra, each a pure function of one element's nodes and state rows.
+#include <cstddef>
+#include <cstdint>
+
+#include "hvi/deck/model.hpp"
+#include "hvi/fem/element_set.hpp"
+#include "hvi/fem/hex_geometry.hpp"
+#include "hvi/material/material_point.hpp"
+
+namespace hvi::fem {
+
+// Raw pointers to the element columns, fetched once per pass. Material-point columns are indexed by
+// point k = points * element + g.
+struct ElementArrays {
+  int points = 1;
+  double *mass, *volume, *sound_speed, *hourglass_stress, *lighting_time, *bulk_viscosity, *time_step;
+  double *density, *internal_energy, *pressure, *stress_dev, *plastic_strain, *plastic_strain_rate;
+  double *temperature, *damage, *plastic_work, *critical_work, *burn_fraction;
+  std::uint8_t* failed;
+
+  static ElementArrays of(ElementSet& elements);
+  material::PointState load(std::size_t k) const;
+  void store(std::size_t k, const material::PointState& state) const;
+};
+
+// One element's step: nodes at x^n and x^{n-1/2}, velocities v^{n-1/2}.
+struct ElementStep {
+  const HexVectors& x;
+  const HexVectors& x_mid;
+  const HexVectors& v;
+  double dt, time;
+  const material::MaterialModel& model;
+  const deck::FemSettings& settings;
+};
+
+struct ElementOutcome {
+  bool inverted = false;
+  HexVectors force;             // on the nodes, valid unless inverted
+  double time_step = HUGE_VAL;
+  double hourglass_work = 0.0;  // J
+  bool failed = false;          // every material point failed
+  double plastic_strain = 0.0;  // mean over the points
+};
+
+// Advances material point k to new_density: first the bulk-viscosity work -q d(1/rho), then the shared
+// material update. Returns the new longitudinal sound speed.
+double advance_material_point(const ElementArrays& a, std::size_t k, const ElementStep& step, const double* L,
+                              double new_density, double q, double length, double lighting_time);
+
+ElementOutcome calc_one_point_hex(const ElementStep& step, const ElementArrays& a, std::size_t e);
+ElementOutcome calc_bbar_hex(const ElementStep& step, const ElementArrays& a, std::size_t e);
+
+}  // namespace hvi::fem

@@ -1,0 +1,84 @@
+// The Flanagan-Belytschko one-point hexahedron (thesis 3.2.4, "reduced integration") with viscous or
+// stiffness hourglass control.
+#include <cmath>
+
+#include "element_kernels.hpp"
+#include "hvi/fem/bulk_viscosity.hpp"
+#include "hvi/fem/hex_hourglass.hpp"
+#include "hvi/fem/hex_kinematics.hpp"
+
+namespace hvi::fem {
+
+namespace {
+
+// Adds the hourglass forces for velocities v on configuration (x, B, V); returns the work done on the
+// hourglass control over dt.
+double add_hourglass_control(const ElementStep& step, const HexVectors& B, double volume, double density,
+                             double sound_speed, double* stored, HexVectors& force) {
+  const double coefficient = step.settings.hourglass_coefficient;
+  if (coefficient == 0.0) return 0.0;
+  HourglassShape shape;
+  calc_hourglass_shape(step.x, B, volume, shape);
+  double g[kHourglassComponents], Q[kHourglassComponents];
+  calc_hourglass_rates(shape, step.v, g);
+  double work = 0.0;
+  if (step.settings.hourglass == deck::HourglassKind::Viscous) {
+    const double a = viscous_hourglass_scale(coefficient, density, sound_speed, volume);
+    for (int k = 0; k < kHourglassComponents; ++k) {
+      Q[k] = a * g[k];
+      work += Q[k] * g[k];
+    }
+  } else {
+    // Incremental: Q^n = Q^{n-1} + a_s g dt; the work of the step is the trapezoidal Q_mid . g dt,
+    // exactly the change of the stored energy 1/2 Q^2 / a_s when a_s is constant.
+    const double a = stiffness_hourglass_scale(coefficient, density, sound_speed, volume);
+    for (int k = 0; k < kHourglassComponents; ++k) {
+      Q[k] = stored[k] + a * g[k] * step.dt;
+      work += 0.5 * (stored[k] + Q[k]) * g[k];
+      stored[k] = Q[k];
+    }
+  }
+  add_hourglass_forces(shape, Q, force);
+  return work * step.dt;
+}
+
+}  // namespace
+
+ElementOutcome calc_one_point_hex(const ElementStep& step, const ElementArrays& a, std::size_t e) {
+  ElementOutcome out;
+  HexVectors B_mid, B;
+  calc_volume_gradient(step.x_mid, B_mid);
+  calc_volume_gradient(step.x, B);
+  const double volume_mid = hex_volume(step.x_mid, B_mid);
+  const double volume = hex_volume(step.x, B);
+  if (!(volume_mid > 0.0) || !(volume > 0.0)) {
+    out.inverted = true;
+    return out;
+  }
+  double L[9];
+  calc_velocity_gradient(B_mid, step.v, 1.0 / volume_mid, L);
+  const double density = a.mass[e] / volume;
+  const double length = characteristic_length(step.x, volume);
+  const double trace = L[0] + L[4] + L[8];
+  const deck::FemSettings& fem = step.settings;
+  const double q = bulk_viscosity(fem.bulk_linear, fem.bulk_quadratic, density, a.sound_speed[e], length, trace);
+  const double c = advance_material_point(a, e, step, L, density, q, length, a.lighting_time[e]);
+
+  const double* s = a.stress_dev + 6 * e;
+  const double p = a.pressure[e] + q;
+  const double sigma[6] = {s[0] - p, s[1] - p, s[2] - p, s[3], s[4], s[5]};
+  for (int I = 0; I < 8; ++I) out.force.x[I] = out.force.y[I] = out.force.z[I] = 0.0;
+  add_stress_forces(B, sigma, 1.0, out.force);
+  out.hourglass_work = add_hourglass_control(step, B, volume, density, c, a.hourglass_stress + 12 * e, out.force);
+
+  out.time_step = element_time_step(fem.bulk_linear, fem.bulk_quadratic, c, length, trace);
+  out.failed = a.failed[e] != 0;
+  out.plastic_strain = a.plastic_strain[e];
+  a.volume[e] = volume;
+  a.sound_speed[e] = c;
+  a.bulk_viscosity[e] = q;
+  a.time_step[e] = out.time_step;
+  return out;
+}
+
+}  // namespace hvi::fem
