@@ -1,9 +1,10 @@
 // The selectively reduced (B-bar, mean dilatation) hexahedron of thesis 3.2.4: the deviatoric part
 // is integrated at the 2x2x2 Gauss points, the volumetric part with the element's mean dilatation
 //   tr Lbar = (1/V) integral of div v = (1/V) sum_I v_I . B_I,
-// so that each Gauss point g takes Lbar_g = L_g + (tr Lbar - tr L_g) I / 3 and the element has one
-// density m / V. Incompressible (plastic) flow then costs one constraint per element instead of
-// eight, which is what removes volumetric locking; full integration leaves no hourglass modes.
+// so that each Gauss point g takes Lbar_g = L_g + (tr Lbar - tr L_g) I / 3: its own deviatoric rate
+// and spin, the element's dilatation and one density m / V. Incompressible (plastic) flow then costs
+// one constraint per element instead of eight, which is what removes volumetric locking; full
+// integration leaves no hourglass modes.
 // The forces follow from the power sum_g w_g J_g sigma_g : Lbar_g:
 //   f_I = -sum_g w_g J_g s_g grad N_I(g) + (pbar + q) B_I,  pbar = (1/V) sum_g w_g J_g p_g,
 // with B_I = sum_g w_g J_g grad N_I(g) the exact volume gradient (2x2x2 Gauss integrates det J of a
@@ -48,6 +49,9 @@ ElementOutcome calc_bbar_hex(const ElementStep& step, const ElementArrays& a, st
     out.inverted = true;
     return out;
   }
+  // Each Gauss point gets its own L_g for the deviator and the spin; its dilatation is the element's,
+  // through the one density m / V (update_material_point takes the density apart from L and uses
+  // only dev D and W of L). tr Lbar is left for the bulk viscosity and the time step.
   double L[8][9];
   double mean_trace = 0.0;
   for (int g = 0; g < 8; ++g) {
@@ -55,12 +59,6 @@ ElementOutcome calc_bbar_hex(const ElementStep& step, const ElementArrays& a, st
     mean_trace += mid.det[g] * (L[g][0] + L[g][4] + L[g][8]);
   }
   mean_trace /= mid.volume;
-  for (int g = 0; g < 8; ++g) {
-    const double shift = (mean_trace - (L[g][0] + L[g][4] + L[g][8])) / 3.0;
-    L[g][0] += shift;
-    L[g][4] += shift;
-    L[g][8] += shift;
-  }
 
   const double volume = now.volume;
   const double density = a.mass[e] / volume;
@@ -74,7 +72,7 @@ ElementOutcome calc_bbar_hex(const ElementStep& step, const ElementArrays& a, st
   bool all_failed = true;
   for (int g = 0; g < 8; ++g) {
     const std::size_t k = 8 * e + g;
-    c = std::max(c, advance_material_point(a, k, step, L[g], density, q, length, a.lighting_time[e]));
+    c = std::max(c, advance_material_point(a, k, step, L[g], density, 0.5 * (a.bulk_viscosity[e] + q), length, a.lighting_time[e]));
     const double* s = a.stress_dev + 6 * k;
     const double deviator[6] = {s[0], s[1], s[2], s[3], s[4], s[5]};
     add_stress_forces(now.grad[g], deviator, now.det[g], out.force);

@@ -61,9 +61,9 @@ void ElementArrays::store(std::size_t k, const material::PointState& s) const {
 }
 
 double advance_material_point(const ElementArrays& a, std::size_t k, const ElementStep& step, const double* L,
-                              double new_density, double q, double length, double lighting_time) {
+                              double new_density, double q_mid, double length, double lighting_time) {
   material::PointState s = a.load(k);
-  s.internal_energy -= q * (1.0 / new_density - 1.0 / s.density);
+  s.internal_energy -= q_mid * (1.0 / new_density - 1.0 / s.density);
   const material::PointContext context{step.time, lighting_time, length};
   const double c = material::update_material_point(step.model, L, step.dt, new_density, context, s);
   a.store(k, s);

@@ -44,10 +44,11 @@ struct ElementOutcome {
   double plastic_strain = 0.0;  // mean over the points
 };
 
-// Advances material point k to new_density: first the bulk-viscosity work -q d(1/rho), then the shared
-// material update. Returns the new longitudinal sound speed.
+// Advances material point k to new_density: first the bulk-viscosity work -q_mid d(1/rho) (q_mid the
+// mean of the element's last and new q), then the shared material update. Returns the new
+// longitudinal sound speed.
 double advance_material_point(const ElementArrays& a, std::size_t k, const ElementStep& step, const double* L,
-                              double new_density, double q, double length, double lighting_time);
+                              double new_density, double q_mid, double length, double lighting_time);
 
 ElementOutcome calc_one_point_hex(const ElementStep& step, const ElementArrays& a, std::size_t e);
 ElementOutcome calc_bbar_hex(const ElementStep& step, const ElementArrays& a, std::size_t e);

@@ -24,6 +24,8 @@ ElementSet::ElementSet(ElementFormulation formulation) : formulation_(formulatio
   // The longitudinal sound speed at the end of the last step: the bulk viscosity of the next step
   // uses it before the material update gives the new one.
   col.sound_speed = state("sound_speed", FieldType::F64, 1);
+  // q of the last step: the energy equation takes the mean of the old and new q, like the pressure.
+  col.bulk_viscosity = state("bulk_viscosity", FieldType::F64, 1);
   col.hourglass_stress = state("hourglass_stress", FieldType::F64, kHourglassComponents);  // stiffness form
   col.lighting_time = state("lighting_time", FieldType::F64, 1);  // explosives: arrival of the detonation
 
@@ -40,7 +42,6 @@ ElementSet::ElementSet(ElementFormulation formulation) : formulation_(formulatio
   col.burn_fraction = state("burn_fraction", FieldType::F64, P);  // explosives (4.1.28)
   col.failed = state("failed", FieldType::U8, P);                 // the material point has failed
 
-  col.bulk_viscosity = table.add_column("bulk_viscosity", FieldType::F64, 1, kScratch);  // q of the last pass
   col.time_step = table.add_column("time_step", FieldType::F64, 1, kScratch);            // dt_e of the last pass
 }
 

@@ -11,10 +11,13 @@
 // Per active element:
 //   1. L = (1/V) sum_I v_I (x) B_I on x^{n-1/2} (one point) or per Gauss point with the mean
 //      dilatation (B-bar); rho^n = m / V(x^n);
-//   2. bulk viscosity q (bulk_viscosity.hpp) from tr D, rho^n, L_e(x^n) and the sound speed of the
-//      last step; its work is added to the energy first, e += -q (1/rho^n - 1/rho^{n-1}) (LS-DYNA's
-//      "p + q" in the energy equation), so that the EOS pressure the update returns is consistent
-//      with the heated energy; q itself is not stored in the pressure;
+//   2. bulk viscosity q^n (bulk_viscosity.hpp) from tr D, rho^n, L_e(x^n) and the sound speed of the
+//      last step. Its work enters the energy as LS-DYNA's "p + q" work term, time-centred like the
+//      pressure: e += -(q^{n-1} + q^n)/2 (1/rho^n - 1/rho^{n-1}), added before the material update so
+//      that the EOS pressure it returns belongs to the heated energy. With the trapezoidal pressure
+//      work of the update this is exactly the work -(f^{n-1} + f^n)/2 . (x^n - x^{n-1}) that the
+//      leapfrog's kinetic energy sees for a homogeneous deformation. q is kept apart from the pressure
+//      (column bulk_viscosity);
 //   3. update_material_point (Jaumann rate, EOS, strength, damage), then the nodal forces of
 //      sigma = s - (p + q) I and, one point only, the hourglass forces (hex_hourglass.hpp);
 //   4. the element time step (3.2.17) with the new sound speed;

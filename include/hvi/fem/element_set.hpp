@@ -24,12 +24,12 @@ int points_per_element(ElementFormulation formulation);
 struct ElementColumns {
   // State (persistent: migrates and is checkpointed)
   int id, body, material, eroded, connectivity;
-  int mass, reference_volume, volume, sound_speed, hourglass_stress, lighting_time;
+  int mass, reference_volume, volume, sound_speed, bulk_viscosity, hourglass_stress, lighting_time;
   // Material points (points() components each; stress_dev 6 points())
   int density, internal_energy, pressure, stress_dev, plastic_strain, plastic_strain_rate, temperature;
   int damage, plastic_work, critical_work, burn_fraction, failed;
   // Per-step scratch
-  int bulk_viscosity, time_step;
+  int time_step;
 };
 
 class ElementSet {

@@ -1,0 +1,143 @@
+// The B-bar (mean dilatation) hexahedron (bbar_hex.cpp): exact for linear fields at all 8 Gauss
+// points, the same stress and forces as the one-point element for a homogeneous deformation, and
+// no volumetric locking: an isochoric bending mode is resisted by the shear modulus alone, whatever
+// the bulk modulus, and every hourglass mode is resisted without hourglass control.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "fem_test_support.hpp"
+#include "hvi/fem/element_forces.hpp"
+#include "hvi/fem/hex_hourglass.hpp"
+
+namespace {
+
+using hvi::fem::ElementFormulation;
+
+constexpr double kGrad[9] = {0.3, -1.1, 0.7, 0.4, -0.9, 0.25, -0.6, 0.8, 0.5};
+
+struct Pass {
+  hvi::fem::ElementSet elements;
+  std::vector<double> force, velocity;
+  double power() const {
+    double p = 0.0;
+    for (std::size_t k = 0; k < force.size(); ++k) p += force[k] * velocity[k];
+    return p;
+  }
+};
+
+// One pass over the elements: the mid-step nodes are `mid`, v the velocity, x^{n-1}, x^n = mid -+ dt/2 v.
+Pass one_pass(ElementFormulation formulation, const std::vector<std::int64_t>& conn, const std::vector<double>& mid,
+              const std::vector<double>& v, double dt, const hvi::material::MaterialModel& material,
+              double hourglass_coefficient, double bulk_linear, double bulk_quadratic) {
+  std::vector<double> x_old = mid, x_new = mid;
+  for (std::size_t k = 0; k < mid.size(); ++k) {
+    x_old[k] -= 0.5 * dt * v[k];
+    x_new[k] += 0.5 * dt * v[k];
+  }
+  const std::vector<hvi::material::MaterialModel> materials = {material};
+  Pass r{hvi::test::element_set(conn, x_old, materials, formulation), std::vector<double>(mid.size(), 0.0), v};
+  hvi::fem::ElementForceInput in;
+  in.node_position = x_new;
+  in.node_velocity = v;
+  in.dt = dt;
+  in.materials = materials;
+  in.settings.hourglass_coefficient = hourglass_coefficient;
+  in.settings.bulk_linear = bulk_linear;
+  in.settings.bulk_quadratic = bulk_quadratic;
+  in.first = 0;
+  in.last = r.elements.n_owned;
+  const auto result = hvi::fem::calc_forces_for_elements(in, r.elements, r.force);
+  EXPECT_EQ(result.newly_eroded, 0u);
+  return r;
+}
+
+std::vector<double> linear_velocity(const std::vector<double>& x, double scale) {
+  std::vector<double> v(x.size());
+  for (std::size_t n = 0; n < x.size() / 3; ++n)
+    for (int i = 0; i < 3; ++i)
+      v[3 * n + i] = scale * (kGrad[3 * i] * x[3 * n] + kGrad[3 * i + 1] * x[3 * n + 1] + kGrad[3 * i + 2] * x[3 * n + 2]);
+  return v;
+}
+
+// Linear field on a distorted 3^3 patch: all 8 points of every element carry 2 G dt dev(D), the
+// interior nodes get no net force (bulk viscosity off: it depends on each element's length).
+TEST(FemBBar, PatchTestIsExactAtEveryGaussPoint) {
+  const double h = 1e-3, dt = 1e-7;
+  const hvi::test::BoxMesh mesh = hvi::test::box_mesh(3, h, 0.2);
+  const std::vector<double> v = linear_velocity(mesh.position, 100.0);
+  const hvi::material::MaterialModel steel = hvi::test::elastic_solid();
+  const Pass r = one_pass(ElementFormulation::BBar, mesh.connectivity, mesh.position, v, dt, steel, 0.0, 0.0, 0.0);
+  const double trace = 100.0 * (kGrad[0] + kGrad[4] + kGrad[8]);
+  const double D[6] = {100.0 * kGrad[0], 100.0 * kGrad[4], 100.0 * kGrad[8], 50.0 * (kGrad[5] + kGrad[7]),
+                       50.0 * (kGrad[2] + kGrad[6]), 50.0 * (kGrad[1] + kGrad[3])};
+  const double two_g_dt = 2.0 * steel.shear_modulus * dt;
+  const auto s = r.elements.f64(r.elements.col.stress_dev);
+  for (std::size_t k = 0; k < 8 * r.elements.n_owned; ++k)
+    for (int c = 0; c < 6; ++c)
+      EXPECT_NEAR(s[6 * k + c], two_g_dt * (c < 3 ? D[c] - trace / 3.0 : D[c]), 1e-9 * two_g_dt * 100.0) << "point " << k;
+  const double scale = two_g_dt * 100.0 * h * h;
+  for (std::size_t n = 0; n < mesh.nodes(); ++n) {
+    if (!mesh.interior(n)) continue;
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(r.force[3 * n + d], 0.0, 1e-10 * scale) << "node " << n;
+  }
+}
+
+// Homogeneous deformation of one distorted element, bulk viscosity on: B-bar and one-point give the
+// same nodal forces (the hourglass control of the one-point element sees nothing).
+TEST(FemBBar, HomogeneousDeformationMatchesOnePoint) {
+  const std::vector<double> mid = hvi::test::as_positions(hvi::test::distorted_hex(0.2, 4));
+  const std::vector<double> v = linear_velocity(mid, 100.0);
+  const hvi::material::MaterialModel steel = hvi::test::elastic_solid();
+  const Pass bbar = one_pass(ElementFormulation::BBar, hvi::test::kOneHex, mid, v, 1e-7, steel, 0.0, 0.06, 1.5);
+  const Pass one = one_pass(ElementFormulation::OnePoint, hvi::test::kOneHex, mid, v, 1e-7, steel, 0.1, 0.06, 1.5);
+  double largest = 0.0, sum[3] = {0, 0, 0};
+  for (double f : one.force) largest = std::max(largest, std::abs(f));
+  EXPECT_GT(largest, 1e3);
+  for (int k = 0; k < 24; ++k) {
+    EXPECT_NEAR(bbar.force[k], one.force[k], 1e-10 * largest) << k;
+    sum[k % 3] += bbar.force[k];
+  }
+  for (double s : sum) EXPECT_NEAR(s, 0.0, 1e-12 * largest);
+  EXPECT_DOUBLE_EQ(bbar.elements.f64(bbar.elements.col.density)[7], one.elements.f64(one.elements.col.density)[0]);
+}
+
+// The isochoric bending mode v_x = A xi eta on a unit cube (A = 1 m/s): tr D = 2 A eta (nonzero at
+// each Gauss point, zero on average), so a plain 2x2x2 element would store the volumetric power
+// K tr D^2 V = K a^2 V / 3 (a = 2A/h) and lock as K -> infinity. With the mean dilatation the volume
+// does not change (p = 0) and the power is the deviatoric one only: s : D = 2 G dt dev D : dev D with
+// dev D : dev D = (2/3) a^2 eta^2 + a^2 xi^2 / 2 = 7 a^2 / 18 at the Gauss points, so
+//   -f . v = 7 G dt a^2 V / 9 = 28/9 G dt,
+// the same for K = 2 G (nu = 0.29) and K = 5000 G (nu = 0.4999). The one-point element does not see
+// the mode at all (no hourglass control: zero power).
+TEST(FemBBar, BendingModeIsResistedByShearOnlyWithoutLocking) {
+  const double G = 80e9, dt = 1e-9;
+  const std::vector<double> mid = hvi::test::as_positions(hvi::test::distorted_hex(0.0));
+  std::vector<double> v(24, 0.0);
+  for (int I = 0; I < 8; ++I) v[3 * I] = hvi::fem::kHourglassBase[2][I];  // xi eta
+  for (double K : {2.0 * G, 5000.0 * G}) {
+    const Pass r = one_pass(ElementFormulation::BBar, hvi::test::kOneHex, mid, v, dt,
+                            hvi::test::elastic_solid(K, G), 0.0, 0.0, 0.0);
+    EXPECT_NEAR(-r.power(), 28.0 / 9.0 * G * dt, 1e-6 * 28.0 / 9.0 * G * dt) << "K/G " << K / G;
+    EXPECT_NEAR(r.elements.f64(r.elements.col.density)[0], 7850.0, 1e-12 * 7850.0);
+  }
+  const Pass one = one_pass(ElementFormulation::OnePoint, hvi::test::kOneHex, mid, v, dt,
+                            hvi::test::elastic_solid(2.0 * G, G), 0.0, 0.0, 0.0);
+  EXPECT_NEAR(one.power(), 0.0, 1e-9 * G * dt);
+}
+
+// Full integration leaves no zero-energy mode: each of the 12 hourglass modes does negative work.
+TEST(FemBBar, EveryHourglassModeIsResistedWithoutHourglassControl) {
+  const std::vector<double> mid = hvi::test::as_positions(hvi::test::distorted_hex(0.0));
+  for (int alpha = 0; alpha < 4; ++alpha)
+    for (int axis = 0; axis < 3; ++axis) {
+      std::vector<double> v(24, 0.0);
+      for (int I = 0; I < 8; ++I) v[3 * I + axis] = hvi::fem::kHourglassBase[alpha][I];
+      const Pass r = one_pass(ElementFormulation::BBar, hvi::test::kOneHex, mid, v, 1e-9,
+                              hvi::test::elastic_solid(), 0.0, 0.0, 0.0);
+      EXPECT_LT(r.power(), -1e-3 * 80e9 * 1e-9) << "mode " << alpha << " axis " << axis;
+    }
+}
+
+}  // namespace

@@ -1,0 +1,130 @@
+// Hourglass control (hex_hourglass.hpp): on a unit cube each of the 4 x 3 hourglass modes is a
+// zero-energy mode of the one-point element (no strain, no stress force) and is resisted by the
+// control: viscous force -a_v g gamma, stiffness force -a_s g dt gamma after one step, both with
+// negative power; rigid motions of a distorted element produce no hourglass force.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "fem_test_support.hpp"
+#include "hvi/fem/element_forces.hpp"
+#include "hvi/fem/hex_hourglass.hpp"
+
+namespace {
+
+using hvi::fem::HexVectors;
+
+// One step of the force pass on a unit cube of elastic steel whose nodes move with velocity
+// `amplitude` * Gamma_alpha along axis i (a pure hourglass mode). Returns the nodal forces.
+struct ModeResult {
+  std::vector<double> force, velocity;
+  hvi::fem::ElementForceResult pass;
+  double density, sound_speed;
+};
+
+ModeResult run_mode(int alpha, int axis, hvi::deck::HourglassKind kind, double dt) {
+  const double amplitude = 1.0;
+  const HexVectors cube = hvi::test::distorted_hex(0.0);
+  ModeResult r;
+  r.velocity.assign(24, 0.0);
+  for (int I = 0; I < 8; ++I) r.velocity[3 * I + axis] = amplitude * hvi::fem::kHourglassBase[alpha][I];
+  // x^{n-1} = cube - dt v... here the mid-step configuration is the cube: x^n = cube + dt/2 v.
+  std::vector<double> x_old = hvi::test::as_positions(cube), x_new = x_old;
+  for (int k = 0; k < 24; ++k) {
+    x_old[k] -= 0.5 * dt * r.velocity[k];
+    x_new[k] += 0.5 * dt * r.velocity[k];
+  }
+  const std::vector<hvi::material::MaterialModel> steel = {hvi::test::elastic_solid()};
+  hvi::fem::ElementSet el = hvi::test::element_set(hvi::test::kOneHex, x_old, steel);
+  hvi::fem::ElementForceInput in;
+  in.node_position = x_new;
+  in.node_velocity = r.velocity;
+  in.dt = dt;
+  in.materials = steel;
+  in.settings.hourglass = kind;
+  in.settings.hourglass_coefficient = 0.1;
+  in.first = 0;
+  in.last = 1;
+  r.force.assign(24, 0.0);
+  r.pass = hvi::fem::calc_forces_for_elements(in, el, r.force);
+  r.density = el.f64(el.col.density)[0];
+  r.sound_speed = el.f64(el.col.sound_speed)[0];
+  return r;
+}
+
+double power(const ModeResult& r) {
+  double p = 0.0;
+  for (int k = 0; k < 24; ++k) p += r.force[k] * r.velocity[k];
+  return p;
+}
+
+// Unit cube: gamma = Gamma, g = Gamma . Gamma = 8 for the excited mode and 0 for the others, so the
+// viscous force is -8 a_v Gamma on the excited axis with power -64 a_v, a_v = 0.1 rho c V^(2/3) / 4.
+// The mode produces no strain in the one-point element (it is invisible to B), so this is all the force.
+TEST(FemHourglass, ViscousControlResistsEveryMode) {
+  const double dt = 1e-9;
+  for (int alpha = 0; alpha < 4; ++alpha)
+    for (int axis = 0; axis < 3; ++axis) {
+      const ModeResult r = run_mode(alpha, axis, hvi::deck::HourglassKind::Viscous, dt);
+      const double a_v = 0.25 * 0.1 * r.density * r.sound_speed;  // V = 1
+      for (int I = 0; I < 8; ++I)
+        for (int d = 0; d < 3; ++d) {
+          const double expected = d == axis ? -8.0 * a_v * hvi::fem::kHourglassBase[alpha][I] : 0.0;
+          EXPECT_NEAR(r.force[3 * I + d], expected, 1e-6 * a_v) << "mode " << alpha << " axis " << axis;
+        }
+      EXPECT_NEAR(power(r), -64.0 * a_v, 1e-6 * a_v);
+      EXPECT_NEAR(r.pass.hourglass_work, 64.0 * a_v * dt, 1e-6 * a_v * dt);
+    }
+}
+
+// Stiffness form, one step from rest: Q = a_s g dt, force -8 a_s dt Gamma, power -64 a_s dt; the work
+// stored is the trapezoid 1/2 Q g dt = 32 a_s dt^2 (the spring energy 1/2 Q^2 / a_s).
+TEST(FemHourglass, StiffnessControlResistsEveryMode) {
+  const double dt = 1e-9;
+  for (int alpha = 0; alpha < 4; ++alpha)
+    for (int axis = 0; axis < 3; ++axis) {
+      const ModeResult r = run_mode(alpha, axis, hvi::deck::HourglassKind::Stiffness, dt);
+      const double a_s = 0.25 * 0.1 * r.density * r.sound_speed * r.sound_speed;
+      for (int I = 0; I < 8; ++I)
+        for (int d = 0; d < 3; ++d) {
+          const double expected = d == axis ? -8.0 * a_s * dt * hvi::fem::kHourglassBase[alpha][I] : 0.0;
+          EXPECT_NEAR(r.force[3 * I + d], expected, 1e-6 * a_s * dt) << "mode " << alpha << " axis " << axis;
+        }
+      EXPECT_LT(power(r), 0.0);
+      EXPECT_NEAR(power(r), -64.0 * a_s * dt, 1e-6 * a_s * dt);
+      EXPECT_NEAR(r.pass.hourglass_work, 32.0 * a_s * dt * dt, 1e-6 * a_s * dt * dt);
+    }
+}
+
+// Rigid translation plus rotation v = v0 + omega x x on a distorted element: no hourglass rate, so
+// neither form produces a force (the orthogonalised gamma, not Gamma, makes this hold off the cube).
+TEST(FemHourglass, RigidMotionOfDistortedElementHasNoHourglassForce) {
+  const HexVectors c = hvi::test::distorted_hex(0.2, 5);
+  HexVectors B, v;
+  hvi::fem::calc_volume_gradient(c, B);
+  const double volume = hvi::fem::hex_volume(c, B);
+  const double v0[3] = {3.0, -2.0, 1.0}, w[3] = {0.7, -1.3, 2.1};
+  for (int I = 0; I < 8; ++I) {
+    v.x[I] = v0[0] + w[1] * c.z[I] - w[2] * c.y[I];
+    v.y[I] = v0[1] + w[2] * c.x[I] - w[0] * c.z[I];
+    v.z[I] = v0[2] + w[0] * c.y[I] - w[1] * c.x[I];
+  }
+  hvi::fem::HourglassShape shape;
+  hvi::fem::calc_hourglass_shape(c, B, volume, shape);
+  double g[12];
+  hvi::fem::calc_hourglass_rates(shape, v, g);
+  HexVectors f{};
+  hvi::fem::add_hourglass_forces(shape, g, f);  // Q proportional to g: either form
+  for (int I = 0; I < 8; ++I) {
+    EXPECT_NEAR(f.x[I], 0.0, 1e-13);
+    EXPECT_NEAR(f.y[I], 0.0, 1e-13);
+    EXPECT_NEAR(f.z[I], 0.0, 1e-13);
+  }
+  // The plain base vectors would see this motion: Gamma . v is not zero on the distorted element.
+  double plain = 0.0;
+  for (int I = 0; I < 8; ++I) plain += std::abs(hvi::fem::kHourglassBase[0][I] * v.x[I]);
+  EXPECT_GT(plain, 1.0);
+}
+
+}  // namespace
