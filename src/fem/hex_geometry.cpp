@@ -33,6 +33,8 @@ constexpr int kFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6
 
 void calc_volume_gradient(const HexVectors& c, HexVectors& b) {
   constexpr double twelfth = 1.0 / 12.0;
+  // Unrolled, the neighbour table turns into constant offsets (no indexed loads in the hot loop).
+#pragma GCC unroll 8
   for (int I = 0; I < 8; ++I) {
     const int* n = kFaceNeighbours[I];
     b.x[I] = twelfth * volume_derivative(n, c.y, c.z);

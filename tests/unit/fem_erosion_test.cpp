@@ -102,7 +102,9 @@ TEST(FemErosion, ErodedElementAddsNoForceAndNoTimeStep) {
   EXPECT_EQ(r_both.min_time_step_element, 1);
   for (std::size_t k = 0; k < x.size(); ++k) EXPECT_EQ(f_both[k], f_alone[k]) << k;
   for (int I = 0; I < 8; ++I) {
-    if (hvi::fem::kHexXi[I] < 0) EXPECT_EQ(f_both[3 * conn[I]], 0.0);  // the x = 0 face touches only element 0
+    if (hvi::fem::kHexXi[I] < 0) {
+      EXPECT_EQ(f_both[3 * conn[I]], 0.0);  // the x = 0 face touches only element 0
+    }
   }
 }
 

@@ -73,10 +73,11 @@ TEST(FemPatch, StressForcesOfOneElementSumToZero) {
   for (double s : sum) EXPECT_NEAR(s, 0.0, 1e-14);
 }
 
-// A uniform stress over a 3^3 patch with distorted interior nodes: the net force on each interior
-// node is zero (sum over the 8 elements around it of sigma B_I), the boundary nodes carry the traction
-// sigma n dA (checked through the total on the x = 1 face: sigma . e_x times its area).
-TEST(FemPatch, UniformStressLeavesInteriorNodesUnloaded) {
+// A 3^3 patch with distorted interior nodes: every element gets the exact gradient of a linear
+// velocity field; under a uniform stress the net force on each interior node is zero (sum over the 8
+// elements around it of sigma B_I), the boundary nodes carry the traction sigma n dA (checked through
+// the total on the x = 1 face: sigma . e_x times its area).
+TEST(FemPatch, DistortedPatchHasExactGradientAndUnloadedInteriorNodes) {
   const hvi::test::BoxMesh mesh = hvi::test::box_mesh(3, 1.0 / 3.0, 0.2);
   const double sigma[6] = {-3.0, 1.5, 2.0, 0.7, -0.4, 1.1};
   std::vector<double> force(mesh.position.size(), 0.0);
@@ -89,6 +90,9 @@ TEST(FemPatch, UniformStressLeavesInteriorNodesUnloaded) {
       c.z[I] = mesh.position[3 * n + 2];
     }
     hvi::fem::calc_volume_gradient(c, B);
+    double L[9];
+    hvi::fem::calc_velocity_gradient(B, linear_velocity_on(c), 1.0 / hvi::fem::hex_volume(c, B), L);
+    for (int k = 0; k < 9; ++k) EXPECT_NEAR(L[k], kG[k], 1e-12) << "element " << e;
     hvi::fem::add_stress_forces(B, sigma, 1.0, f);
     for (int I = 0; I < 8; ++I) {
       const std::size_t n = static_cast<std::size_t>(mesh.connectivity[8 * e + I]);
