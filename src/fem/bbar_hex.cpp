@@ -10,7 +10,6 @@
 // with B_I = sum_g w_g J_g grad N_I(g) the exact volume gradient (2x2x2 Gauss integrates det J of a
 // trilinear element exactly). Weights w_g are 1.
 #include <algorithm>
-#include <cmath>
 
 #include "element_kernels.hpp"
 #include "hvi/fem/bulk_viscosity.hpp"
@@ -68,11 +67,12 @@ ElementOutcome calc_bbar_hex(const ElementStep& step, const ElementArrays& a, st
 
   HexVectors B{};
   for (int I = 0; I < 8; ++I) out.force.x[I] = out.force.y[I] = out.force.z[I] = 0.0;
+  const double q_mid = 0.5 * (a.bulk_viscosity[e] + q);
   double c = 0.0, mean_pressure = 0.0;
   bool all_failed = true;
   for (int g = 0; g < 8; ++g) {
     const std::size_t k = 8 * e + g;
-    c = std::max(c, advance_material_point(a, k, step, L[g], density, 0.5 * (a.bulk_viscosity[e] + q), length, a.lighting_time[e]));
+    c = std::max(c, advance_material_point(a, k, step, L[g], density, q_mid, length, a.lighting_time[e]));
     const double* s = a.stress_dev + 6 * k;
     const double deviator[6] = {s[0], s[1], s[2], s[3], s[4], s[5]};
     add_stress_forces(now.grad[g], deviator, now.det[g], out.force);

@@ -7,7 +7,8 @@ namespace hvi::fem {
 double bulk_viscosity(double linear, double quadratic, double density, double sound_speed, double length,
                       double volumetric_rate) {
   if (volumetric_rate >= 0.0) return 0.0;
-  return density * length * (quadratic * length * volumetric_rate * volumetric_rate - linear * sound_speed * volumetric_rate);
+  const double rate = volumetric_rate;
+  return density * length * (quadratic * length * rate * rate - linear * sound_speed * rate);
 }
 
 double element_time_step(double linear, double quadratic, double sound_speed, double length,

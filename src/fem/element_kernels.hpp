@@ -1,6 +1,7 @@
 #pragma once
 // The per-element kernels behind calc_forces_for_elements (element_forces.hpp): one-point and B-bar
 // hexahedra, each a pure function of one element's nodes and state rows.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 

@@ -1,6 +1,5 @@
 #include "hvi/fem/element_setup.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "hvi/fem/erosion.hpp"

@@ -62,7 +62,8 @@ ElementOutcome calc_one_point_hex(const ElementStep& step, const ElementArrays& 
   const double trace = L[0] + L[4] + L[8];
   const deck::FemSettings& fem = step.settings;
   const double q = bulk_viscosity(fem.bulk_linear, fem.bulk_quadratic, density, a.sound_speed[e], length, trace);
-  const double c = advance_material_point(a, e, step, L, density, 0.5 * (a.bulk_viscosity[e] + q), length, a.lighting_time[e]);
+  const double q_mid = 0.5 * (a.bulk_viscosity[e] + q);
+  const double c = advance_material_point(a, e, step, L, density, q_mid, length, a.lighting_time[e]);
 
   const double* s = a.stress_dev + 6 * e;
   const double p = a.pressure[e] + q;

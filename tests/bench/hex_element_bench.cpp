@@ -34,8 +34,7 @@ double run(const Case& c, int steps, int n, double* mean_dt) {
   const std::vector<hvi::material::MaterialModel> materials = {c.material};
   hvi::fem::ElementSet el = hvi::test::element_set(mesh.connectivity, mesh.position, materials, c.formulation);
   const bool sedov = c.speed == 0.0;
-  if (sedov) el.f64(el.col.internal_energy)[0] = 1e7;  // J/kg in the corner element (per point for B-bar)
-  for (int g = 0; sedov && g < el.points(); ++g) el.f64(el.col.internal_energy)[g] = 1e7;
+  for (int g = 0; sedov && g < el.points(); ++g) el.f64(el.col.internal_energy)[g] = 1e7;  // J/kg, corner element
 
   const std::size_t nodes = mesh.nodes();
   std::vector<double> mass(nodes, 0.0), v(3 * nodes, 0.0), f(3 * nodes, 0.0);

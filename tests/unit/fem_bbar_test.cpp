@@ -56,8 +56,10 @@ Pass one_pass(ElementFormulation formulation, const std::vector<std::int64_t>& c
 std::vector<double> linear_velocity(const std::vector<double>& x, double scale) {
   std::vector<double> v(x.size());
   for (std::size_t n = 0; n < x.size() / 3; ++n)
-    for (int i = 0; i < 3; ++i)
-      v[3 * n + i] = scale * (kGrad[3 * i] * x[3 * n] + kGrad[3 * i + 1] * x[3 * n + 1] + kGrad[3 * i + 2] * x[3 * n + 2]);
+    for (int i = 0; i < 3; ++i) {
+      const double* g = &kGrad[3 * i];
+      v[3 * n + i] = scale * (g[0] * x[3 * n] + g[1] * x[3 * n + 1] + g[2] * x[3 * n + 2]);
+    }
   return v;
 }
 
@@ -75,8 +77,10 @@ TEST(FemBBar, PatchTestIsExactAtEveryGaussPoint) {
   const double two_g_dt = 2.0 * steel.shear_modulus * dt;
   const auto s = r.elements.f64(r.elements.col.stress_dev);
   for (std::size_t k = 0; k < 8 * r.elements.n_owned; ++k)
-    for (int c = 0; c < 6; ++c)
-      EXPECT_NEAR(s[6 * k + c], two_g_dt * (c < 3 ? D[c] - trace / 3.0 : D[c]), 1e-9 * two_g_dt * 100.0) << "point " << k;
+    for (int c = 0; c < 6; ++c) {
+      const double expected = two_g_dt * (c < 3 ? D[c] - trace / 3.0 : D[c]);
+      EXPECT_NEAR(s[6 * k + c], expected, 1e-9 * two_g_dt * 100.0) << "point " << k;
+    }
   const double scale = two_g_dt * 100.0 * h * h;
   for (std::size_t n = 0; n < mesh.nodes(); ++n) {
     if (!mesh.interior(n)) continue;

@@ -162,8 +162,8 @@ TEST(FemErosion, LimitsAndMaterialFailureErode) {
 }
 
 // 2^3 box of edge-0.5 elements (the centre node moved), steel: every node gets 1/8 of each element
-// around it (the centre node of all eight, a corner node of one), the total is rho0 V. Eroding the 8 elements but one leaves the nodes
-// of that one active.
+// around it (the centre node of all eight, a corner node of one), the total is rho0 V. Eroding all
+// elements but one leaves the nodes of that one active.
 TEST(FemErosion, LumpedMassAndActiveNodes) {
   const hvi::test::BoxMesh mesh = hvi::test::box_mesh(2, 0.5, 0.1);
   const std::vector<hvi::material::MaterialModel> steel = {hvi::test::elastic_solid()};

@@ -19,9 +19,9 @@ enum ErosionBits : std::uint8_t {
 
 // When the force pass erodes an element. The defaults erode only what cannot be computed or has failed.
 struct ErosionLimits {
-  bool erode_failed = true;
-  double max_plastic_strain = HUGE_VAL;
-  double min_time_step = 0.0;
+  bool erode_failed = true;              // erode when the material has failed (else keep it, shear- and tension-free)
+  double max_plastic_strain = HUGE_VAL;  // on the mean equivalent plastic strain of the element's points
+  double min_time_step = 0.0;            // on the element's critical dt (3.2.17), before any CFL factor
 };
 
 // node_active[n] = 1 for nodes of at least one active element in rows [0, n_owned), 0 otherwise

@@ -6,7 +6,6 @@
 // so that a positively oriented element has a positive volume (the LS-DYNA / Hughes order).
 namespace hvi::fem {
 
-inline constexpr int kHexNodes = 8;
 inline constexpr double kHexXi[8] = {-1, 1, 1, -1, -1, 1, 1, -1};
 inline constexpr double kHexEta[8] = {-1, -1, 1, 1, -1, -1, 1, 1};
 inline constexpr double kHexZeta[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
