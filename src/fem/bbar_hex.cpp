@@ -6,9 +6,16 @@
 // one constraint per element instead of eight, which is what removes volumetric locking; full
 // integration leaves no hourglass modes.
 // The forces follow from the power sum_g w_g J_g sigma_g : Lbar_g:
-//   f_I = -sum_g w_g J_g s_g grad N_I(g) + (pbar + q) B_I,  pbar = (1/V) sum_g w_g J_g p_g,
+//   f_I = -sum_g w_g J_g s_g grad N_I(g) + (p + q) B_I,
 // with B_I = sum_g w_g J_g grad N_I(g) the exact volume gradient (2x2x2 Gauss integrates det J of a
 // trilinear element exactly). Weights w_g are 1.
+// The thermodynamic state is the element's: the eight point updates start from the same energy and
+// pressure and each adds its own deviatoric work; the element then takes their mean weighted by the
+// points' volumes J_g / V over the step, and every point stores it. That is exactly the element's
+// power sum_g J_g s_g : D_g - p dV/dt, so the internal energy m e matches the work of the forces
+// (per-point energies with mass m/8 would not, as J_g / V differs between the points of a distorted
+// element). All points share rho, so the EOS p = A(rho) + B(rho) e makes the mean pressure the
+// pressure of the mean energy. Deviator, plastic strain, temperature and damage stay per point.
 #include <algorithm>
 
 #include "element_kernels.hpp"
@@ -68,15 +75,17 @@ ElementOutcome calc_bbar_hex(const ElementStep& step, const ElementArrays& a, st
   HexVectors B{};
   for (int I = 0; I < 8; ++I) out.force.x[I] = out.force.y[I] = out.force.z[I] = 0.0;
   const double q_mid = 0.5 * (a.bulk_viscosity[e] + q);
-  double c = 0.0, mean_pressure = 0.0;
+  double c = 0.0, energy = 0.0, pressure = 0.0;
   bool all_failed = true;
   for (int g = 0; g < 8; ++g) {
     const std::size_t k = 8 * e + g;
     c = std::max(c, advance_material_point(a, k, step, L[g], density, q_mid, length, a.lighting_time[e]));
+    const double weight = mid.det[g] / mid.volume;
+    energy += weight * a.internal_energy[k];
+    pressure += weight * a.pressure[k];
     const double* s = a.stress_dev + 6 * k;
     const double deviator[6] = {s[0], s[1], s[2], s[3], s[4], s[5]};
     add_stress_forces(now.grad[g], deviator, now.det[g], out.force);
-    mean_pressure += now.det[g] * a.pressure[k];
     for (int I = 0; I < 8; ++I) {
       B.x[I] += now.det[g] * now.grad[g].x[I];
       B.y[I] += now.det[g] * now.grad[g].y[I];
@@ -85,7 +94,11 @@ ElementOutcome calc_bbar_hex(const ElementStep& step, const ElementArrays& a, st
     all_failed = all_failed && a.failed[k] != 0;
     out.plastic_strain += a.plastic_strain[k] / 8.0;
   }
-  const double p = mean_pressure / volume + q;
+  for (int g = 0; g < 8; ++g) {
+    a.internal_energy[8 * e + g] = energy;
+    a.pressure[8 * e + g] = pressure;
+  }
+  const double p = pressure + q;
   const double isotropic[6] = {-p, -p, -p, 0.0, 0.0, 0.0};
   add_stress_forces(B, isotropic, 1.0, out.force);
 

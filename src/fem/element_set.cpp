@@ -26,7 +26,9 @@ ElementSet::ElementSet(ElementFormulation formulation) : formulation_(formulatio
   col.sound_speed = state("sound_speed", FieldType::F64, 1);
   // q of the last step: the energy equation takes the mean of the old and new q, like the pressure.
   col.bulk_viscosity = state("bulk_viscosity", FieldType::F64, 1);
-  col.hourglass_stress = state("hourglass_stress", FieldType::F64, kHourglassComponents);  // stiffness form
+  // The last generalised hourglass forces Q (hex_hourglass.hpp): the state of the stiffness form, and
+  // for both forms the start of the next step's trapezoidal hourglass work.
+  col.hourglass_stress = state("hourglass_stress", FieldType::F64, kHourglassComponents);
   col.lighting_time = state("lighting_time", FieldType::F64, 1);  // explosives: arrival of the detonation
 
   col.density = state("density", FieldType::F64, P);

@@ -12,7 +12,11 @@ namespace hvi::fem {
 namespace {
 
 // Adds the hourglass forces for velocities v on configuration (x, B, V); returns the work done on the
-// hourglass control over dt.
+// hourglass control over the step. Both forms keep their last generalised forces Q (`stored`): the
+// work is the trapezoid (Q^{n-1} + Q^n)/2 . g dt, which is what the leapfrog's kinetic energy loses
+// to forces applied at t^{n-1} and t^n (second order; Q^n . g dt alone would be first order for the
+// viscous form, whose force lags the velocity by half a step). For the stiffness form it is also
+// exactly the change of the stored energy Q^2 / (2 a_s) while a_s is constant.
 double add_hourglass_control(const ElementStep& step, const HexVectors& B, double volume, double density,
                              double sound_speed, double* stored, HexVectors& force) {
   const double coefficient = step.settings.hourglass_coefficient;
@@ -21,22 +25,17 @@ double add_hourglass_control(const ElementStep& step, const HexVectors& B, doubl
   calc_hourglass_shape(step.x, B, volume, shape);
   double g[kHourglassComponents], Q[kHourglassComponents];
   calc_hourglass_rates(shape, step.v, g);
-  double work = 0.0;
   if (step.settings.hourglass == deck::HourglassKind::Viscous) {
     const double a = viscous_hourglass_scale(coefficient, density, sound_speed, volume);
-    for (int k = 0; k < kHourglassComponents; ++k) {
-      Q[k] = a * g[k];
-      work += Q[k] * g[k];
-    }
+    for (int k = 0; k < kHourglassComponents; ++k) Q[k] = a * g[k];
   } else {
-    // Incremental: Q^n = Q^{n-1} + a_s g dt; the work of the step is the trapezoidal Q_mid . g dt,
-    // exactly the change of the stored energy 1/2 Q^2 / a_s when a_s is constant.
     const double a = stiffness_hourglass_scale(coefficient, density, sound_speed, volume);
-    for (int k = 0; k < kHourglassComponents; ++k) {
-      Q[k] = stored[k] + a * g[k] * step.dt;
-      work += 0.5 * (stored[k] + Q[k]) * g[k];
-      stored[k] = Q[k];
-    }
+    for (int k = 0; k < kHourglassComponents; ++k) Q[k] = stored[k] + a * g[k] * step.dt;
+  }
+  double work = 0.0;
+  for (int k = 0; k < kHourglassComponents; ++k) {
+    work += 0.5 * (stored[k] + Q[k]) * g[k];
+    stored[k] = Q[k];
   }
   add_hourglass_forces(shape, Q, force);
   return work * step.dt;

@@ -4,6 +4,7 @@
 // negative power; rigid motions of a distorted element produce no hourglass force.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -16,7 +17,8 @@ namespace {
 using hvi::fem::HexVectors;
 
 // One step of the force pass on a unit cube of elastic steel whose nodes move with velocity
-// `amplitude` * Gamma_alpha along axis i (a pure hourglass mode). Returns the nodal forces.
+// `amplitude` * Gamma_alpha along axis i (a pure hourglass mode), after a pass at t^{n-1} (dt = 0)
+// that sets the forces there. Returns the nodal forces of the step.
 struct ModeResult {
   std::vector<double> force, velocity;
   hvi::fem::ElementForceResult pass;
@@ -47,6 +49,12 @@ ModeResult run_mode(int alpha, int axis, hvi::deck::HourglassKind kind, double d
   in.first = 0;
   in.last = 1;
   r.force.assign(24, 0.0);
+  in.node_position = x_old;
+  in.dt = 0.0;
+  hvi::fem::calc_forces_for_elements(in, el, r.force);
+  std::fill(r.force.begin(), r.force.end(), 0.0);
+  in.node_position = x_new;
+  in.dt = dt;
   r.pass = hvi::fem::calc_forces_for_elements(in, el, r.force);
   r.density = el.f64(el.col.density)[0];
   r.sound_speed = el.f64(el.col.sound_speed)[0];
@@ -60,8 +68,9 @@ double power(const ModeResult& r) {
 }
 
 // Unit cube: gamma = Gamma, g = Gamma . Gamma = 8 for the excited mode and 0 for the others, so the
-// viscous force is -8 a_v Gamma on the excited axis with power -64 a_v, a_v = 0.1 rho c V^(2/3) / 4.
-// The mode produces no strain in the one-point element (it is invisible to B), so this is all the force.
+// viscous force is -8 a_v Gamma on the excited axis with power -64 a_v, a_v = 0.1 rho c V^(2/3) / 4,
+// and the same force at t^{n-1} makes the step's work 64 a_v dt. The mode produces no strain in the
+// one-point element (it is invisible to B), so this is all the force.
 TEST(FemHourglass, ViscousControlResistsEveryMode) {
   const double dt = 1e-9;
   for (int alpha = 0; alpha < 4; ++alpha)
@@ -78,8 +87,8 @@ TEST(FemHourglass, ViscousControlResistsEveryMode) {
     }
 }
 
-// Stiffness form, one step from rest: Q = a_s g dt, force -8 a_s dt Gamma, power -64 a_s dt; the work
-// stored is the trapezoid 1/2 Q g dt = 32 a_s dt^2 (the spring energy 1/2 Q^2 / a_s).
+// Stiffness form, one step from rest (Q = 0 at t^{n-1}): Q = a_s g dt, force -8 a_s dt Gamma, power
+// -64 a_s dt; the work stored is the trapezoid 1/2 Q g dt = 32 a_s dt^2 (the spring energy Q^2 / 2 a_s).
 TEST(FemHourglass, StiffnessControlResistsEveryMode) {
   const double dt = 1e-9;
   for (int alpha = 0; alpha < 4; ++alpha)

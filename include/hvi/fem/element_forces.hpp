@@ -51,7 +51,8 @@ struct ElementForceInput {
 struct ElementForceResult {
   double min_time_step = HUGE_VAL;        // over the active elements of the range
   std::int64_t min_time_step_element = -1;  // its row
-  double hourglass_work = 0.0;            // J done on the hourglass control over the step (>= 0 viscous)
+  double hourglass_work = 0.0;            // J done on the hourglass control over the step (its sum over
+                                          // the steps is the hourglass energy; hex_hourglass.hpp)
   std::size_t newly_eroded = 0;
 };
 

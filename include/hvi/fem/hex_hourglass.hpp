@@ -15,7 +15,8 @@
 // Viscous form (LS-DYNA types 2/3): Q = a_v g with a_v = coefficient rho c V^(2/3) / 4.
 // Stiffness form (LS-DYNA types 4/5): Q^(n+1) = Q^n + a_s g dt with a_s = coefficient rho c^2 V^(1/3) / 4,
 //   i.e. the viscous coefficient at the element's frequency c / V^(1/3); Q is stored per element in the
-//   global frame (not rotated with the element).
+//   global frame (not rotated with the element: fine while the element's rotation since the hourglass
+//   pattern built up is small).
 // On a cube of edge h, gamma = Gamma and a_v is LS-DYNA's type-1 scaling.
 #include "hvi/fem/hex_geometry.hpp"
 
