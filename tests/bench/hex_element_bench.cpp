@@ -5,7 +5,7 @@
 //   sedov      ideal gas (gamma 1.4, strength none), energy in the corner element, symmetry planes
 //   steel      elastic-plastic steel (linear hardening) at 300 m/s against a fixed plane, viscous
 //              hourglass control (then the stiffness form, then the B-bar element)
-// Usage: build/tests/bench/hex_element_bench [steps] [n]        (defaults 100, 30)
+// Usage: build/tests/bench/hex_element_bench [steps] [n] [case]   (defaults 100, 30, all cases)
 // Prints element-cycles per second per core (LULESH's zone-cycles/s measure) for each case.
 #include <algorithm>
 #include <chrono>
@@ -86,6 +86,7 @@ double run(const Case& c, int steps, int n, double* mean_dt) {
 int main(int argc, char** argv) {
   const int steps = argc > 1 ? std::atoi(argv[1]) : 100;
   const int n = argc > 2 ? std::atoi(argv[2]) : 30;
+  const int only = argc > 3 ? std::atoi(argv[3]) : -1;  // 0-3: one case
   using hvi::deck::HourglassKind;
   using hvi::fem::ElementFormulation;
   const Case cases[] = {
@@ -98,7 +99,9 @@ int main(int argc, char** argv) {
       {"plastic steel, B-bar", hvi::test::plastic_steel(), ElementFormulation::BBar, HourglassKind::Viscous, 300.0},
   };
   std::printf("hex_element_bench: %d^3 = %d elements, %d steps, 1 core\n", n, n * n * n, steps);
-  for (const Case& c : cases) {
+  for (int i = 0; i < 4; ++i) {
+    if (only >= 0 && i != only) continue;
+    const Case& c = cases[i];
     double mean_dt = 0.0;
     const double seconds = run(c, steps, n, &mean_dt);
     const double rate = static_cast<double>(n) * n * n * steps / seconds;

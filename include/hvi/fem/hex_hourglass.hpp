@@ -17,7 +17,8 @@
 //   i.e. the viscous coefficient at the element's frequency c / V^(1/3); Q is stored per element in the
 //   global frame (not rotated with the element: fine while the element's rotation since the hourglass
 //   pattern built up is small).
-// On a cube of edge h, gamma = Gamma and a_v is LS-DYNA's type-1 scaling.
+// On a cube of edge h, gamma = Gamma and a_v is LS-DYNA's type-1 scaling. The work done on the control
+// over a step is the trapezoid (Q^{n-1} + Q^n)/2 . g dt (one_point_hex.cpp), so both forms keep Q.
 #include "hvi/fem/hex_geometry.hpp"
 
 namespace hvi::fem {
