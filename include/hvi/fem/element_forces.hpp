@@ -18,8 +18,9 @@
 //      work of the update this is exactly the work -(f^{n-1} + f^n)/2 . (x^n - x^{n-1}) that the
 //      leapfrog's kinetic energy sees for a homogeneous deformation. q is kept apart from the pressure
 //      (column bulk_viscosity);
-//   3. update_material_point (Jaumann rate, EOS, strength, damage), then the nodal forces of
-//      sigma = s - (p + q) I and, one point only, the hourglass forces (hex_hourglass.hpp);
+//   3. update_material_point (Jaumann rate, EOS, strength, damage; B-bar: at each Gauss point, the
+//      element then taking the volume-weighted mean energy and pressure, bbar_hex.cpp), then the nodal
+//      forces of sigma = s - (p + q) I and, one point only, the hourglass forces (hex_hourglass.hpp);
 //   4. the element time step (3.2.17) with the new sound speed;
 //   5. erosion checks (erosion.hpp). An element eroded in this pass adds no force and no time step;
 //      an inverted one keeps its state of the last step (nothing is computed from a negative volume).
