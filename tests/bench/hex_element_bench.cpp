@@ -27,8 +27,9 @@ struct Case {
   double speed;  // initial velocity -z (m/s); 0 for the Sedov case
 };
 
-// Runs `steps` leapfrog steps; returns the seconds spent in the element pass.
-double run(const Case& c, int steps, int n, double* mean_dt) {
+// Runs `steps` leapfrog steps; returns the seconds spent in the element pass, the mean dt and the
+// share of material points that have yielded.
+double run(const Case& c, int steps, int n, double* mean_dt, double* plastic_share) {
   const double h = 1e-3;
   hvi::test::BoxMesh mesh = hvi::test::box_mesh(n, h);
   const std::vector<hvi::material::MaterialModel> materials = {c.material};
@@ -75,8 +76,10 @@ double run(const Case& c, int steps, int n, double* mean_dt) {
     in.time += dt;
   }
   *mean_dt = dt_sum / steps;
-  std::size_t eroded = 0;
+  std::size_t eroded = 0, plastic = 0;
   for (auto flag : el.u8(el.col.eroded)) eroded += flag != 0;
+  for (double eps : el.f64(el.col.plastic_strain)) plastic += eps > 0.0;
+  *plastic_share = static_cast<double>(plastic) / static_cast<double>(el.f64(el.col.plastic_strain).size());
   if (eroded) std::printf("  (%zu elements eroded)\n", eroded);
   return seconds;
 }
@@ -102,11 +105,11 @@ int main(int argc, char** argv) {
   for (int i = 0; i < 4; ++i) {
     if (only >= 0 && i != only) continue;
     const Case& c = cases[i];
-    double mean_dt = 0.0;
-    const double seconds = run(c, steps, n, &mean_dt);
+    double mean_dt = 0.0, plastic = 0.0;
+    const double seconds = run(c, steps, n, &mean_dt, &plastic);
     const double rate = static_cast<double>(n) * n * n * steps / seconds;
-    std::printf("%-48s element-cycles/s per core: %.4g  (%.3f s in the pass, mean dt %.3g s)\n", c.name, rate,
-                seconds, mean_dt);
+    std::printf("%-48s element-cycles/s per core: %.4g  (%.3f s in the pass, mean dt %.3g s, %.0f %% plastic)\n",
+                c.name, rate, seconds, mean_dt, 100.0 * plastic);
   }
   return 0;
 }
