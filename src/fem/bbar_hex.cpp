@@ -83,9 +83,7 @@ ElementOutcome calc_bbar_hex(const ElementStep& step, const ElementArrays& a, st
     const double weight = mid.det[g] / mid.volume;
     energy += weight * a.internal_energy[k];
     pressure += weight * a.pressure[k];
-    const double* s = a.stress_dev + 6 * k;
-    const double deviator[6] = {s[0], s[1], s[2], s[3], s[4], s[5]};
-    add_stress_forces(now.grad[g], deviator, now.det[g], out.force);
+    add_stress_forces(now.grad[g], a.stress_dev + 6 * k, now.det[g], out.force);  // the deviator only
     for (int I = 0; I < 8; ++I) {
       B.x[I] += now.det[g] * now.grad[g].x[I];
       B.y[I] += now.det[g] * now.grad[g].y[I];
