@@ -74,7 +74,7 @@ ArtificialViscosity parse_viscosity(const TableReader& viscosity) {
 
 SphSettings parse_sph(const TableReader& sph) {
   sph.reject_unknown_keys({"kernel", "formulation", "h_factor", "h_update", "viscosity", "skin", "h_range",
-                           "gradient_correction", "failure_visibility"});
+                           "gradient_correction", "failure_visibility", "vacuum_density_ratio"});
   SphSettings settings;
   settings.kernel = sph.optional_choice("kernel", kKernels).value_or(settings.kernel);
   settings.formulation = sph.optional_choice("formulation", kFormulations).value_or(settings.formulation);
@@ -84,6 +84,8 @@ SphSettings parse_sph(const TableReader& sph) {
   settings.skin = sph.optional_number("skin", Range::left_open(0, 1)).value_or(settings.skin);
   settings.gradient_correction = sph.optional_bool("gradient_correction").value_or(settings.gradient_correction);
   settings.failure_visibility = sph.optional_bool("failure_visibility").value_or(settings.failure_visibility);
+  settings.vacuum_density_ratio =
+      sph.optional_number("vacuum_density_ratio", Range::right_open(0, 1)).value_or(settings.vacuum_density_ratio);
   if (auto range = sph.optional_numbers<2>("h_range")) {
     const auto [min_ratio, max_ratio] = *range;
     if (!(min_ratio > 0 && min_ratio <= 1 && max_ratio >= 1))

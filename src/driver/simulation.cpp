@@ -228,6 +228,11 @@ bool Simulation::update_material_of_particle(std::size_t i, const double* L, dou
   plastic_work[i] = st.damage.plastic_work;
   critical_work[i] = st.damage.critical_work;
   burn[i] = st.burn_fraction;
+  const material::MaterialModel& model = materials_[p.i32(col.material)[i]];
+  if (!model.has_strength() && rho_new < model_.sph.vacuum_density_ratio * model.rho0) {
+    st.failed = true;
+    pressure[i] = 0.0;
+  }
   failed[i] = st.failed ? 1 : 0;
   return rho_new > 0.0 && std::isfinite(e[i]);
 }
@@ -404,7 +409,10 @@ double Simulation::calc_time_step() const {
   const auto L = p.f64(p.col.velocity_gradient);
   const double cfl = model_.effective_cfl();
   double dt = std::numeric_limits<double>::max();
+  const auto failed = p.u8(p.col.failed);
   for (std::size_t i = 0; i < p.n_owned; ++i) {
+    // A failed particle is in no pair (its wall contacts have their own limit below).
+    if (failed[i]) continue;
     dt = std::min(dt, particle_time_step(cfl, h[i], c[i], mu[i], model_.sph.viscosity));
     // A particle's volume may change by at most about cfl per step: explosion products expanding
     // into vacuum otherwise outrun the CFL condition of their (falling) sound speed.

@@ -65,6 +65,11 @@ struct SphSettings {
   // Cut the pairs that look past a failed particle (truncated-cone criterion, thesis Fig. 3.9);
   // without it only the pairs of the failed particle itself are removed.
   bool failure_visibility = false;
+  // A particle of a material without strength (gas, explosion products) whose density falls below
+  // this fraction of its reference density has expanded into vacuum beyond what its few remaining
+  // neighbours resolve: it leaves the interactions like a failed particle and flies on ballistically
+  // (LS-DYNA deactivates such particles in the same spirit). 0: never.
+  double vacuum_density_ratio = 0.0;
   double skin = 0.3;                     // neighbour-list skin as a fraction of the initial h
   double h_min_ratio = 0.2;              // h stays within [h_min_ratio, h_max_ratio] * initial h
   double h_max_ratio = 2.0;
