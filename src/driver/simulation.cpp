@@ -434,6 +434,11 @@ void Simulation::drift() {
   const auto v = p.f64(col.velocity);
   const auto x_build = p.f64(col.position_at_build);
   const auto h = p.f64(col.smoothing_length), h_build = p.f64(col.smoothing_length_at_build);
+  // A failed particle is in no pair, so how far it has flown does not make the lists stale (products
+  // expanded into vacuum move at km/s and otherwise force a rebuild every step). Fragment detection
+  // that links failed particles needs them among the ghosts, though.
+  const bool failed_count = model_.fragments && !model_.fragments->skip_failed;
+  const auto failed = p.u8(col.failed);
   double displacement2 = 0.0, h_growth = 0.0;
   bool finite = true;
   for (std::size_t i = 0; i < n; ++i) {
@@ -444,7 +449,7 @@ void Simulation::drift() {
       d2 += d * d;
     }
     finite &= std::isfinite(d2);
-    displacement2 = std::max(displacement2, d2);
+    if (!failed[i] || failed_count) displacement2 = std::max(displacement2, d2);
     // Total-Lagrangian bonds come from the reference configuration: h does not move them.
     if (!total_lagrangian()) h_growth = std::max(h_growth, h[i] - h_build[i]);
   }
