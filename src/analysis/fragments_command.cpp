@@ -133,7 +133,7 @@ std::string summary(const FragmentsOptions& options, const ClusterOptions& clust
 
 bool is_fragments_option(std::string_view option) {
   return option == "--method" || option == "--eps" || option == "--min-points" || option == "--dust" ||
-         option == "--csv";
+         option == "--csv" || option == "--bodies";
 }
 
 void set_fragments_option(FragmentsOptions& options, std::string_view option, const std::string& value) {
@@ -156,6 +156,20 @@ void set_fragments_option(FragmentsOptions& options, std::string_view option, co
     options.dust = count();
   } else if (option == "--csv") {
     options.csv = value;
+  } else if (option == "--bodies") {
+    std::vector<int> bodies;
+    std::size_t begin = 0;
+    while (begin <= value.size()) {
+      const std::size_t comma = std::min(value.find(',', begin), value.size());
+      const std::string item = value.substr(begin, comma - begin);
+      char* end = nullptr;
+      const long body = std::strtol(item.c_str(), &end, 10);
+      if (item.empty() || *end != '\0' || body < 0 || body > INT_MAX)
+        throw option_error(option, "expected body indices like 0,2, got '" + value + "'");
+      bodies.push_back(static_cast<int>(body));
+      begin = comma + 1;
+    }
+    options.bodies = bodies;
   } else {
     throw option_error(option, "is not an option of hvi fragments");
   }
@@ -166,6 +180,8 @@ int run_fragments_command(const FragmentsOptions& options, MPI_Comm comm) {
   MPI_Comm_size(comm, &size);
   ClusterOptions cluster = check_options(options);
   const InputKind kind = input_kind(options.input);
+  if (kind == InputKind::Csv && options.bodies)
+    throw option_error("--bodies", "only applies to an hvi output (.h5), whose /particles/body names the bodies");
   if (kind == InputKind::Csv && !options.eps)
     throw option_error("--eps", "is required for a CSV point cloud (it has no smoothing lengths to derive it from)");
   Timings time;
@@ -178,7 +194,8 @@ int run_fragments_command(const FragmentsOptions& options, MPI_Comm comm) {
   };
 
   detail::PointCloud cloud = kind == InputKind::Csv ? detail::read_csv_points(options.input, comm)
-                                                    : detail::read_hvi_output(options.input, comm);
+                                                    : detail::read_hvi_output(options.input, comm,
+                                                                              options.bodies ? &*options.bodies : nullptr);
   time.read = lap();
   std::string eps_origin;
   if (options.eps) {
@@ -202,6 +219,7 @@ int run_fragments_command(const FragmentsOptions& options, MPI_Comm comm) {
   points.mass = t.get<double>(cloud.mass);
   if (cloud.velocity >= 0) points.velocity = t.get<double>(cloud.velocity);
   if (cloud.failed >= 0) points.failed = t.get<std::uint8_t>(cloud.failed);
+  if (cloud.excluded >= 0) points.excluded = t.get<std::uint8_t>(cloud.excluded);
   const FragmentResult result = find_fragments(points, halo, cluster, comm);
   time.cluster = lap();
 

@@ -13,7 +13,7 @@ namespace {
 
 const std::string kPosition = "/particles/position", kMass = "/particles/mass", kId = "/particles/id",
                   kVelocity = "/particles/velocity", kFailed = "/particles/failed",
-                  kSmoothingLength = "/particles/smoothing_length";
+                  kSmoothingLength = "/particles/smoothing_length", kBody = "/particles/body";
 
 void check_shape(const io::H5File& file, const std::string& dataset, std::int64_t rows, int components) {
   if (file.rows(dataset) != rows || file.components(dataset) != components)
@@ -53,7 +53,7 @@ void read_column(const io::H5File& file, const std::string& dataset, std::int64_
 
 }  // namespace
 
-PointCloud read_hvi_output(const std::string& path, MPI_Comm comm) {
+PointCloud read_hvi_output(const std::string& path, MPI_Comm comm, const std::vector<int>* bodies) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
@@ -69,6 +69,10 @@ PointCloud read_hvi_output(const std::string& path, MPI_Comm comm) {
   if (has_id) check_shape(file, kId, cloud.total, 1);
   if (has_velocity) check_shape(file, kVelocity, cloud.total, 3);
   if (has_failed) check_shape(file, kFailed, cloud.total, 1);
+  if (bodies) {
+    if (!file.exists(kBody)) throw InputError({path, 0, 0}, "--bodies", "no dataset '" + kBody + "' to select bodies by");
+    check_shape(file, kBody, cloud.total, 1);
+  }
 
   // A block of rows per rank.
   const std::int64_t first = cloud.total * rank / size, count = cloud.total * (rank + 1) / size - first;
@@ -81,6 +85,7 @@ PointCloud read_hvi_output(const std::string& path, MPI_Comm comm) {
   cloud.mass = t.add_column("mass", FieldType::F64, 1, kPersistent);
   if (has_velocity) cloud.velocity = t.add_column("velocity", FieldType::F64, 3, kPersistent);
   if (has_failed) cloud.failed = t.add_column("failed", FieldType::U8, 1, kPersistent);
+  if (bodies) cloud.excluded = t.add_column("excluded", FieldType::U8, 1, kPersistent);
   t.resize(cloud.n_owned);
 
   auto finite = [](double v) { return std::isfinite(v); };
@@ -96,10 +101,21 @@ PointCloud read_hvi_output(const std::string& path, MPI_Comm comm) {
   }
   if (has_velocity) read_column<double>(file, kVelocity, first, count, chunks, t, cloud.velocity, "finite", finite, comm);
   if (has_failed) read_column<std::uint8_t>(file, kFailed, first, count, chunks, t, cloud.failed, "", anything, comm);
+  if (bodies) {
+    const std::vector<std::int32_t> body = file.read_rows<std::int32_t>(kBody, first, count);
+    auto excluded = t.get<std::uint8_t>(cloud.excluded);
+    for (std::size_t i = 0; i < body.size(); ++i)
+      excluded[i] = std::find(bodies->begin(), bodies->end(), body[i]) == bodies->end();
+  }
   if (file.exists(kSmoothingLength)) {
     check_shape(file, kSmoothingLength, cloud.total, 1);
-    cloud.median_smoothing_length =
-        global_median_of_positive(file.read_rows<double>(kSmoothingLength, first, count), comm);
+    std::vector<double> h = file.read_rows<double>(kSmoothingLength, first, count);
+    if (bodies) {
+      const auto excluded = t.get<std::uint8_t>(cloud.excluded);
+      for (std::size_t i = 0; i < h.size(); ++i)
+        if (excluded[i]) h[i] = 0.0;  // not positive: left out of the median
+    }
+    cloud.median_smoothing_length = global_median_of_positive(h, comm);
   }
   return cloud;
 }

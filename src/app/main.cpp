@@ -23,6 +23,7 @@ constexpr const char* kUsage = R"(usage:
   hvi run DECK.toml [--out DIR] [--restart CHECKPOINT.h5] [--max-steps N] [PETSc options, e.g. -log_view]
   hvi check DECK.toml [--out DIR]
   hvi fragments INPUT [--method connectivity|dbscan] [--eps L] [--min-points K] [--dust N] [--csv FILE]
+                [--bodies I,J]
   hvi material MATERIAL.toml --path uniaxial_stress|uniaxial_strain|shear --rate R --to STRAIN
                [--temperature T] [--steps N]
       drives one material point from strain 0 to STRAIN (negative: compression) in N steps

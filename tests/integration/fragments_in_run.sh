@@ -6,7 +6,8 @@
 #      masses plus the dust (bar particles of fragment 0 in the .h5) add up to the bar's mass and
 #      their momenta to the bar's momentum; each fragment's particle count and mass match the
 #      /particles/fragment field; the witness is fragment -1; initial_position is written; 1 and 2
-#      ranks find the same fragments.
+#      ranks find the same fragments; `hvi fragments OUTPUT --bodies 0` afterwards (1 and 2 ranks)
+#      writes the same table, byte for byte.
 #   2. Free flight with known answers: an elastic sphere at 100 m/s, 30 degrees off the impact
 #      direction -z, and a target block moving along -z at 20 m/s, never touching: residual velocity
 #      100 m/s, deflection 30 deg, release velocity -86.6 m/s (still moving in), no release time,
@@ -90,6 +91,15 @@ for ranks in 1 2; do
       echo "FAIL: $deck on $ranks ranks did not run:"; tail -5 "$deck.$ranks.log"; failed=1
     fi
   done
+done
+[ $failed -eq 0 ] || exit 1
+
+# hvi fragments on the last output, restricted to the bar (body 0), must reproduce the in-run table.
+for ranks in 1 2; do
+  "$MPIEXEC" --oversubscribe -n $ranks "$HVI" fragments out_torn_bar_1/output_000002.h5 --bodies 0 \
+    --csv "after_run_$ranks.csv" > "after_run_$ranks.log" 2>&1 || { echo "FAIL: hvi fragments --bodies 0 on $ranks ranks"; failed=1; }
+  cmp -s "after_run_$ranks.csv" out_torn_bar_1/fragments_000002.csv ||
+    { echo "FAIL: hvi fragments --bodies 0 ($ranks ranks) differs from the in-run table"; failed=1; }
 done
 [ $failed -eq 0 ] || exit 1
 

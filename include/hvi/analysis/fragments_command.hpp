@@ -1,5 +1,6 @@
 #pragma once
-// `hvi fragments INPUT [--method connectivity|dbscan] [--eps L] [--min-points K] [--dust N] [--csv FILE]`
+// `hvi fragments INPUT [--method connectivity|dbscan] [--eps L] [--min-points K] [--dust N] [--csv FILE]
+//                      [--bodies I,J,...]`
 // (DESIGN.md "Command line"). INPUT is an hvi field output (.h5) or a CSV point cloud (.csv) with
 // the header x,y,z,mass[,vx,vy,vz]. Runs on any number of ranks and writes
 //   FILE (default <INPUT dir>/<INPUT stem>_fragments.csv): the fragment table (fragment_files.hpp);
@@ -13,11 +14,15 @@
 //          --dust 1 or 0 keeps every cluster;
 //   --min-points 4 (thesis Fig. 4.11), DBSCAN only.
 // Failed particles (/particles/failed) take part in no link (FragmentsOptions::skip_failed).
+// --bodies (an hvi output only) clusters the particles of those bodies (their /particles/body
+// indices, the deck's [[body]] order from 0) and leaves the others out of every count, as the
+// in-run detection leaves out explosives.
 #include <mpi.h>
 
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace hvi::analysis {
 
@@ -28,10 +33,11 @@ struct FragmentsOptions {
   std::optional<long long> min_points; // --min-points
   std::optional<long long> dust;      // --dust
   std::optional<std::string> csv;     // --csv
+  std::optional<std::vector<int>> bodies;  // --bodies 0,2: only these bodies (.h5 input), by /particles/body
   bool skip_failed = true;
 };
 
-// Is `option` one of the options above (--method, --eps, --min-points, --dust, --csv)?
+// Is `option` one of the options above (--method, --eps, --min-points, --dust, --csv, --bodies)?
 bool is_fragments_option(std::string_view option);
 // Stores the value of such an option; throws InputError ({"command line"}, option, ...) for a
 // malformed number.

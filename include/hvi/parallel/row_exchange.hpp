@@ -1,7 +1,7 @@
 #pragma once
-// Moving rows of a FieldTable between ranks (Cabana's Distributor/migrate, STYLE.md 4), built on
-// PetscSF: a star forest whose leaves are the rows a rank sends and whose roots are the slots they
-// land in on the receiver. Receivers get rows ordered by (source rank, source row).
+// Moving rows of a FieldTable between ranks (Cabana's Distributor/migrate, STYLE.md 4): one
+// all-to-all of packed rows. Receivers get rows grouped by source rank, each group in the order the
+// sender listed them. (The repeated owner -> ghost updates use PetscSF plans: halo_plan.hpp.)
 #include <mpi.h>
 
 #include <cstdint>
