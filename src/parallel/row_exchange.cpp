@@ -60,12 +60,22 @@ Delivery deliver_rows(const FieldTable& table, std::span<const SendEntry> entrie
 }
 
 void migrate_rows(FieldTable& table, std::size_t n, std::span<const std::int32_t> destination, MPI_Comm comm) {
-  std::vector<SendEntry> entries(n);
-  for (std::size_t i = 0; i < n; ++i) entries[i] = {static_cast<std::int32_t>(i), destination[i]};
-  const Delivery delivery = deliver_rows(table, entries, kPersistent, comm);
-  table.resize(0);  // scratch columns of the new rows start at zero
-  table.resize(delivery.count());
-  table.unpack_rows(0, delivery.count(), kPersistent, delivery.records.data());
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  // Rows that stay are compacted in place; only the others are packed and sent (after a rebuild
+  // most rows stay).
+  std::vector<SendEntry> leaving;
+  std::vector<std::int32_t> staying;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (destination[i] == rank)
+      staying.push_back(static_cast<std::int32_t>(i));
+    else
+      leaving.push_back({static_cast<std::int32_t>(i), destination[i]});
+  }
+  const Delivery delivery = deliver_rows(table, leaving, kPersistent, comm);
+  if (staying.size() != table.rows()) table.permute(staying);  // (rows beyond n, ghosts, go too)
+  table.resize(staying.size() + delivery.count());  // scratch columns of the arriving rows start at zero
+  table.unpack_rows(staying.size(), delivery.count(), kPersistent, delivery.records.data());
 }
 
 }  // namespace hvi::parallel

@@ -29,7 +29,8 @@ struct Delivery {
 Delivery deliver_rows(const FieldTable& table, std::span<const SendEntry> entries, unsigned mask, MPI_Comm comm);
 
 // Replaces the table's rows [0, n) by the rows other ranks (and this one) send here: row i goes to
-// rank destination[i]. Persistent columns travel; scratch columns of the new rows are zero.
+// rank destination[i]. The rows that stay come first, in their order and with all their columns;
+// then the arriving rows, grouped by source rank, with their persistent columns (scratch zero).
 void migrate_rows(FieldTable& table, std::size_t n, std::span<const std::int32_t> destination, MPI_Comm comm);
 
 }  // namespace hvi::parallel
