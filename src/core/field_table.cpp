@@ -80,6 +80,19 @@ void FieldTable::unpack_rows(std::size_t first, std::size_t count, unsigned mask
   }
 }
 
+void FieldTable::keep_rows(std::span<const std::int32_t> kept) {
+  for (std::size_t c = 0; c < info_.size(); ++c) {
+    const std::size_t bytes = info_[c].row_bytes();
+    std::byte* data = data_[c].data();
+    // kept[i] >= i, so copying forward never overwrites a row still to be kept.
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      if (static_cast<std::size_t>(kept[i]) != i)
+        std::memcpy(data + i * bytes, data + static_cast<std::size_t>(kept[i]) * bytes, bytes);
+    data_[c].resize(kept.size() * bytes);
+  }
+  rows_ = kept.size();
+}
+
 void FieldTable::permute(std::span<const std::int32_t> new_to_old) {
   std::vector<std::byte> buffer;
   for (std::size_t c = 0; c < info_.size(); ++c) {

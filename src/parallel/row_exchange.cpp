@@ -73,7 +73,7 @@ void migrate_rows(FieldTable& table, std::size_t n, std::span<const std::int32_t
       leaving.push_back({static_cast<std::int32_t>(i), destination[i]});
   }
   const Delivery delivery = deliver_rows(table, leaving, kPersistent, comm);
-  if (staying.size() != table.rows()) table.permute(staying);  // (rows beyond n, ghosts, go too)
+  table.keep_rows(staying);  // (rows beyond n, ghosts, go too)
   table.resize(staying.size() + delivery.count());  // scratch columns of the arriving rows start at zero
   table.unpack_rows(staying.size(), delivery.count(), kPersistent, delivery.records.data());
 }

@@ -67,6 +67,10 @@ class FieldTable {
   void unpack_rows(std::size_t first, std::size_t count, unsigned mask, const std::byte* records);
   // Reorders rows [0, new_to_old.size()): new row i takes old row new_to_old[i]; rows beyond are dropped.
   void permute(std::span<const std::int32_t> new_to_old);
+  // Keeps rows kept[0] < kept[1] < ... as rows 0, 1, ...; the others are dropped. In place: the
+  // columns keep their memory, so growing the table again (arriving rows, ghosts) reallocates
+  // nothing while it fits.
+  void keep_rows(std::span<const std::int32_t> kept);
 
  private:
   void check_type(int column, FieldType type) const;
