@@ -8,7 +8,7 @@ PetscLogEvent log_event(Phase phase) {
   static const std::array<PetscLogEvent, static_cast<int>(Phase::Count)> events = [] {
     static constexpr const char* names[] = {"hviRebuild",  "hviHalo",    "hviVelGrad", "hviMaterial", "hviForces",
                                             "hviContact", "hviIntegrate", "hviOutput", "hviCheckpoint",
-                                            "hviFragments", "hviMetrics"};
+                                            "hviFragments", "hviMetrics", "hviElements"};
     PetscClassId id = 0;
     PetscClassIdRegister("hvi", &id);
     std::array<PetscLogEvent, static_cast<int>(Phase::Count)> e{};

@@ -60,6 +60,8 @@ const std::vector<Option<SmoothingUpdate>> kSmoothingUpdates = {{"divergence", S
                                                                 {"constant", SmoothingUpdate::Constant}};
 const std::vector<Option<HourglassKind>> kHourglassKinds = {{"viscous", HourglassKind::Viscous},
                                                             {"stiffness", HourglassKind::Stiffness}};
+const std::vector<Option<ElementKind>> kElementKinds = {{"one_point", ElementKind::OnePoint},
+                                                        {"bbar", ElementKind::BBar}};
 
 ArtificialViscosity parse_viscosity(const TableReader& viscosity) {
   viscosity.reject_unknown_keys({"alpha", "beta", "eps"});
@@ -96,8 +98,9 @@ SphSettings parse_sph(const TableReader& sph) {
 }
 
 FemSettings parse_fem(const TableReader& fem) {
-  fem.reject_unknown_keys({"hourglass", "bulk_viscosity"});
+  fem.reject_unknown_keys({"element", "hourglass", "bulk_viscosity"});
   FemSettings settings;
+  settings.element = fem.optional_choice("element", kElementKinds).value_or(settings.element);
   if (auto hourglass = fem.optional_table("hourglass")) {
     hourglass->reject_unknown_keys({"kind", "coefficient"});
     settings.hourglass = hourglass->optional_choice("kind", kHourglassKinds).value_or(settings.hourglass);

@@ -70,12 +70,9 @@ void create_particles(const deck::Model& model, const std::vector<material::Mate
   std::vector<std::size_t> first_id;
   std::size_t total = 0;
   for (const deck::Body& body : model.bodies) {
-    // The deck and the mesh generators know FE bodies; the time loop does not yet.
-    if (body.method == deck::Method::Fem)
-      throw InputError(body.where, "method",
-                       "body '" + body.name + "': hexahedral finite elements are not implemented yet in this "
-                       "version of hvi's time loop (the deck and the mesh generators accept them)");
-    clouds.push_back(geometry::generate_particles(body));
+    // FE bodies are meshed by FemDomain; they keep their place (no particles) so body indices hold.
+    clouds.push_back(body.method == deck::Method::Fem ? geometry::ParticleCloud{}
+                                                      : geometry::generate_particles(body));
     first_id.push_back(total);
     total += clouds.back().position.size();
   }

@@ -19,6 +19,7 @@
 #include "hvi/driver/summary.hpp"
 #include "hvi/io/checkpoint.hpp"
 #include "hvi/io/history.hpp"
+#include "hvi/io/mesh_output.hpp"
 #include "hvi/io/particle_output.hpp"
 #include "hvi/parallel/collective_file.hpp"
 
@@ -60,11 +61,18 @@ void agree_on_failure(std::string failure, MPI_Comm comm) {
   throw std::runtime_error(failure);
 }
 
+bool has_fem_bodies(const deck::Model& model) {
+  return std::any_of(model.bodies.begin(), model.bodies.end(),
+                     [](const deck::Body& b) { return b.method == deck::Method::Fem; });
+}
+
 std::vector<std::string> history_columns(const deck::Model& model) {
   std::vector<std::string> columns{"time",           "step",         "dt",         "kinetic_energy",
                                    "internal_energy", "contact_energy", "total_energy", "momentum_x",
                                    "momentum_y",     "momentum_z",   "external_work", "energy_error",
                                    "mass"};
+  if (has_fem_bodies(model))
+    for (const char* name : {"hourglass_energy", "eroded_mass", "eroded_energy"}) columns.push_back(name);
   for (std::size_t w = 0; w < model.walls.size(); ++w) columns.push_back("wall_force_" + std::to_string(w));
   for (const deck::Body& body : model.bodies) {
     columns.push_back("contact_force_" + body.name);
@@ -78,6 +86,7 @@ std::vector<double> history_row(const Simulation& sim) {
   std::vector<double> row{sim.clock().time, static_cast<double>(sim.clock().step), sim.clock().dt,
                           t.kinetic,         t.internal,   t.contact,  t.total,   t.momentum[0],
                           t.momentum[1],     t.momentum[2], t.external_work, t.energy_error, t.mass};
+  if (has_fem_bodies(sim.model())) row.insert(row.end(), {t.hourglass, t.eroded_mass, t.eroded_energy});
   row.insert(row.end(), t.wall_force.begin(), t.wall_force.end());
   for (const BodyTotals& body : sim.body_totals()) {
     const auto& f = body.contact_force;
@@ -126,14 +135,20 @@ class Outputs {
       file.write_attribute("/", "ranks", size);
       file.write_attribute("/", "hvi_version", std::string(HVI_VERSION));
       io::write_particles(file, sim.particles(), sim.velocity_at_step(), extras_, rank_, fragment);
+      if (const FemDomain* fem = sim.fem())
+        io::write_mesh(file,
+                       {&fem->nodes(), &fem->elements(), fem->velocity_at_step(), fem->node_file_rows(), rank_});
       file.close();
     }
-    schedule_.outputs.push_back({sim.clock().time, file_name, sim.global_particle_count()});
+    const FemDomain* fem = sim.fem();
+    schedule_.outputs.push_back({sim.clock().time, file_name, sim.global_particle_count(),
+                                 fem ? fem->global_nodes() : 0, fem ? fem->global_elements() : 0});
     schedule_.output_index += 1;
     if (rank_ == 0) {
       std::vector<io::XdmfStep> steps;
       for (const OutputRecord& r : schedule_.outputs)
-        steps.push_back({r.time, r.file, {io::particle_grid(r.particles, extras_)}});
+        steps.push_back(
+            {r.time, r.file, {io::particle_grid(r.particles, extras_), io::mesh_grid(r.nodes, r.elements)}});
       io::write_xdmf((fs::path(dir_) / "output.xdmf").string(), steps);
     }
   }
@@ -151,10 +166,18 @@ class Outputs {
     meta.external_work = sim.ledger().external_work;
     meta.initial_total_energy = sim.ledger().initial_total;
     meta.energy_scale = sim.ledger().scale;
+    meta.hourglass_energy = sim.ledger().hourglass_energy;
     meta.digest = digest;
     meta.sources = sim.model().sources;
     meta.schedule = schedule_.encode();
-    io::write_checkpoint(path, comm_, sim.particles().table, sim.particles().n_owned, meta);
+    std::vector<io::CheckpointTable> tables{{"state", &sim.particles().table, sim.particles().n_owned}};
+    FieldTable elements;  // connectivity as global node ids
+    if (const FemDomain* fem = sim.fem()) {
+      elements = fem->elements_for_checkpoint();
+      tables.push_back({"mesh_nodes", &fem->nodes().table, fem->nodes().n_owned});
+      tables.push_back({"mesh_elements", &elements, fem->elements().n_owned});
+    }
+    io::write_checkpoint(path, comm_, tables, meta);
     log_info("checkpoint " + path);
     schedule_.checkpoints.push_back(name);
     // Keep only the newest `keep`.
@@ -272,7 +295,10 @@ void run(const RunOptions& options, MPI_Comm comm) {
                             options.restart ? sim.clock().step : -1);
 
   log_info("hvi " + std::string(HVI_VERSION) + ": " + (model.title.empty() ? options.deck : model.title));
-  log_info(std::to_string(sim.global_particle_count()) + " particles on " + std::to_string(size) +
+  const std::string mesh = sim.fem() ? ", " + std::to_string(sim.fem()->global_elements()) + " elements and " +
+                                           std::to_string(sim.fem()->global_nodes()) + " nodes"
+                                     : std::string();
+  log_info(std::to_string(sim.global_particle_count()) + " particles" + mesh + " on " + std::to_string(size) +
            (size == 1 ? " rank" : " ranks") + ", end time " + format_seconds(model.run.end_time) + ", output in " +
            model.output.dir + (options.restart ? ", restarted from " + *options.restart : ""));
 

@@ -56,6 +56,12 @@ std::string Schedule::encode() const {
     std::snprintf(line, sizeof line, "output %.17g %lld %s\n", r.time, static_cast<long long>(r.particles),
                   r.file.c_str());
     out << line;
+    // The mesh of the output on a line of its own, so that schedules of particle-only versions read.
+    if (r.elements > 0) {
+      std::snprintf(line, sizeof line, "mesh %lld %lld\n", static_cast<long long>(r.nodes),
+                    static_cast<long long>(r.elements));
+      out << line;
+    }
   }
   for (const std::string& c : checkpoints) out << "checkpoint " << c << '\n';
   return out.str();
@@ -74,6 +80,11 @@ Schedule Schedule::decode(const std::string& text) {
       in >> r.time >> particles >> r.file;
       r.particles = particles;
       s.outputs.push_back(r);
+    } else if (word == "mesh" && !s.outputs.empty()) {
+      long long nodes = 0, elements = 0;
+      in >> nodes >> elements;
+      s.outputs.back().nodes = nodes;
+      s.outputs.back().elements = elements;
     } else if (word == "checkpoint") {
       std::string name;
       in >> name;

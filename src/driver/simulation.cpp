@@ -43,10 +43,15 @@ Simulation::Simulation(const deck::Model& model, MPI_Comm comm, const std::strin
     wave_modulus_.push_back(m.density * c * c);
   }
   support_ = sph::kernel_support(model_.sph.kernel);
-  if (checkpoint)
+  if (checkpoint) {
     restore(*checkpoint);
-  else
+  } else {
     create_particles(model_, materials_, particles_, comm_);
+    if (std::any_of(model_.bodies.begin(), model_.bodies.end(),
+                    [](const deck::Body& b) { return b.method == deck::Method::Fem; }))
+      fem_ = std::make_unique<FemDomain>(model_, materials_, comm_);
+  }
+  particles_present_ = global_particle_count() > 0;
 
   const auto h0 = particles_.f64(particles_.col.initial_smoothing_length);
   double h_max = 0.0;
@@ -59,8 +64,10 @@ Simulation::Simulation(const deck::Model& model, MPI_Comm comm, const std::strin
 void Simulation::restore(const std::string& checkpoint) {
   const io::CheckpointMeta meta = io::read_checkpoint_meta(checkpoint, comm_);
   io::read_checkpoint_rows(checkpoint, comm_, particles_.table, particles_.n_owned);
+  if (io::checkpoint_has_group(checkpoint, comm_, "mesh_elements"))
+    fem_ = std::make_unique<FemDomain>(model_, materials_, comm_, checkpoint);
   clock_ = {meta.time, meta.step, meta.dt_prev, meta.dt};
-  ledger_ = {meta.external_work, meta.initial_total_energy, meta.energy_scale};
+  ledger_ = {meta.external_work, meta.hourglass_energy, meta.initial_total_energy, meta.energy_scale};
 }
 
 std::int64_t Simulation::global_particle_count() const {
@@ -80,6 +87,7 @@ double Simulation::estimate_time_step() const {
     const double c = material::longitudinal_sound_speed(materials_[mat[i]], rho[i], e[i]);
     dt = std::min(dt, particle_time_step(model_.effective_cfl(), h[i], c, 0.0, model_.sph.viscosity));
   }
+  if (fem_) dt = std::min(dt, fem_->time_step());
   double global = 0.0;
   MPI_Allreduce(&dt, &global, 1, MPI_DOUBLE, MPI_MIN, comm_);
   return global;
@@ -116,10 +124,19 @@ void Simulation::rebuild() {
 }
 
 void Simulation::compute_forces() {
-  if (total_lagrangian()) {
-    compute_forces_total_lagrangian();
-    return;
+  if (particles_present_) {
+    if (total_lagrangian())
+      compute_forces_total_lagrangian();
+    else
+      compute_forces_for_particles();
   }
+  if (fem_) {
+    ScopedPhase phase(Phase::Elements);
+    fem_->compute_forces(clock_.dt_prev, clock_.time);
+  }
+}
+
+void Simulation::compute_forces_for_particles() {
   sph::ParticleSet& p = particles_;
   const sph::ParticleColumns& col = p.col;
   if (rebuild_needed_) {
@@ -306,6 +323,15 @@ void Simulation::kick(bool final) {
   // The kick from v^{n-1/2} to v^{n+1/2} in two halves, [t^{n-1/2}, t^n] and [t^n, t^{n+1/2}], so
   // that everything reported at t^n (velocity, kinetic and internal energy, external work) is the
   // state at t^n, whether or not the run goes on (final: only the first half, nothing is advanced).
+  // The elements' stable step is known from the pass at t^n, before dt^{n+1/2} is used (as in
+  // LS-DYNA): a shock entering cold elements must shorten this step, not only the next one (the
+  // particles' estimate, taken in drift(), lags one step; the bulk viscosity makes the elements'
+  // limit drop abruptly).
+  if (fem_ && !final) {
+    double dt_fem = fem_->time_step();
+    MPI_Allreduce(MPI_IN_PLACE, &dt_fem, 1, MPI_DOUBLE, MPI_MIN, comm_);
+    clock_.dt = std::min(clock_.dt, dt_fem);
+  }
   const double first = 0.5 * clock_.dt_prev, second = final ? 0.0 : 0.5 * clock_.dt;
   const auto mass = p.f64(col.mass), acc = p.f64(col.acceleration), heat = p.f64(col.heating_rate);
   const auto mask = p.u8(col.fix_mask);
@@ -314,8 +340,9 @@ void Simulation::kick(bool final) {
   velocity_at_step_.resize(3 * n);
 
   // Local sums: kinetic, internal, constraint work up to t^n, constraint work after t^n,
-  // momentum (3), mass, then the walls: contact energy and friction power.
-  double sums[10] = {0, 0, 0, 0, 0, 0, 0, 0, wall_.contact_energy, wall_.friction_power};
+  // momentum (3), mass, then the walls: contact energy and friction power, then the elements:
+  // hourglass work of the last pass, eroded mass and energy.
+  double sums[13] = {0, 0, 0, 0, 0, 0, 0, 0, wall_.contact_energy, wall_.friction_power, 0, 0, 0};
   for (std::size_t i = 0; i < n; ++i) {
     const double m = mass[i];
     for (int c = 0; c < 3; ++c) {
@@ -342,8 +369,16 @@ void Simulation::kick(bool final) {
     if (!final) e[i] += (first + second) * heat[i];
     sums[7] += m;
   }
-  double global[10];
-  MPI_Allreduce(sums, global, 10, MPI_DOUBLE, MPI_SUM, comm_);
+  if (fem_) {
+    FemKickSums mesh;
+    fem_->kick(first, second, final, mesh);
+    const double add[13] = {mesh.kinetic, mesh.internal, mesh.constraint_work_to_step, mesh.constraint_work_after_step,
+                            mesh.momentum[0], mesh.momentum[1], mesh.momentum[2], mesh.mass, 0, 0,
+                            mesh.hourglass_work, mesh.eroded_mass, mesh.eroded_energy};
+    for (int k = 0; k < 13; ++k) sums[k] += add[k];
+  }
+  double global[13];
+  MPI_Allreduce(sums, global, 13, MPI_DOUBLE, MPI_SUM, comm_);
   const double work_to_step = global[2] + global[9] * first;
   const double work_after_step = global[3] + global[9] * second;
 
@@ -354,14 +389,20 @@ void Simulation::kick(bool final) {
   totals_.mass = global[7];
   totals_.external_work = ledger_.external_work + work_to_step;
   if (!final) ledger_.external_work += work_to_step + work_after_step;
-  totals_.total = totals_.kinetic + totals_.internal + totals_.contact - totals_.external_work;
+  // The pass at t^n did the hourglass work of the step that ended at t^n: it belongs to t^n.
+  ledger_.hourglass_energy += global[10];
+  totals_.hourglass = ledger_.hourglass_energy;
+  totals_.eroded_mass = global[11];
+  totals_.eroded_energy = global[12];
+  totals_.total = totals_.kinetic + totals_.internal + totals_.contact + totals_.hourglass + totals_.eroded_energy -
+                  totals_.external_work;
   totals_.wall_force.resize(wall_.normal_force.size());
   if (!wall_.normal_force.empty())
     MPI_Allreduce(wall_.normal_force.data(), totals_.wall_force.data(), static_cast<int>(wall_.normal_force.size()),
                   MPI_DOUBLE, MPI_SUM, comm_);
   if (clock_.step == 0 && ledger_.scale == 0.0) ledger_.initial_total = totals_.total;
   ledger_.scale = std::max({ledger_.scale, std::abs(ledger_.initial_total), totals_.kinetic, std::abs(totals_.internal),
-                            std::abs(totals_.external_work)});
+                            std::abs(totals_.external_work), totals_.hourglass});
   totals_.energy_error = ledger_.scale > 0.0 ? (totals_.total - ledger_.initial_total) / ledger_.scale : 0.0;
 }
 
@@ -384,6 +425,12 @@ std::vector<BodyTotals> Simulation::body_totals() const {
     }
     s[10] += m;
     if (!failed[i]) s[6] += m;
+  }
+  // Nodes never fail: their momentum and mass count as unfailed and as all. Element forces cancel
+  // within a body, so they add nothing to its contact force.
+  if (fem_) {
+    fem_->add_body_sums(sums, kSums, 3, 6);
+    fem_->add_body_sums(sums, kSums, 7, 10);
   }
   MPI_Allreduce(MPI_IN_PLACE, sums.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, comm_);
   std::vector<BodyTotals> totals(bodies);
@@ -440,15 +487,16 @@ void Simulation::drift() {
     // Total-Lagrangian bonds come from the reference configuration: h does not move them.
     if (!total_lagrangian()) h_growth = std::max(h_growth, h[i] - h_build[i]);
   }
+  if (fem_) finite &= fem_->drift(dt);
   // One reduction for the step: max of (-dt, displacement, h growth, failure flag).
-  const double dt_local = calc_time_step();
+  const double dt_local = fem_ ? std::min(calc_time_step(), fem_->time_step()) : calc_time_step();
   double local[4] = {-dt_local, std::sqrt(displacement2), h_growth, finite ? 0.0 : 1.0};
   double global[4];
   MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_MAX, comm_);
   if (global[3] > 0.0 || !std::isfinite(global[0]))
-    throw NumericalError("non-finite particle positions at step " + std::to_string(clock_.step) +
+    throw NumericalError("non-finite particle or node positions at step " + std::to_string(clock_.step) +
                          " (t = " + std::to_string(clock_.time) + " s)");
-  rebuild_needed_ = sph::needs_rebuild(list_, global[1], global[2]);
+  rebuild_needed_ = particles_present_ && sph::needs_rebuild(list_, global[1], global[2]);
 
   clock_.time += dt;
   clock_.step += 1;

@@ -11,15 +11,16 @@ namespace hvi::io {
 namespace {
 
 template <class T>
-void write_column(H5File& file, const FieldTable& table, int c, std::size_t n) {
+void write_column(H5File& file, const std::string& group, const FieldTable& table, int c, std::size_t n) {
   const auto data = table.get<T>(c);
-  file.write_rows<T>("/state/" + table.info(c).name, data.first(n * table.info(c).components),
+  file.write_rows<T>("/" + group + "/" + table.info(c).name, data.first(n * table.info(c).components),
                      table.info(c).components);
 }
 
 template <class T>
-void read_column(const H5File& file, FieldTable& table, int c, std::int64_t first, std::int64_t count) {
-  const std::string dataset = "/state/" + table.info(c).name;
+void read_column(const H5File& file, const std::string& group, FieldTable& table, int c, std::int64_t first,
+                 std::int64_t count) {
+  const std::string dataset = "/" + group + "/" + table.info(c).name;
   if (file.components(dataset) != table.info(c).components)
     throw InputError(file.path() + ": dataset " + dataset + " has the wrong number of components");
   const std::vector<T> values = file.read_rows<T>(dataset, first, count);
@@ -77,6 +78,11 @@ std::vector<std::pair<std::string, std::string>> decode_sources(const std::strin
 
 void write_checkpoint(const std::string& path, MPI_Comm comm, const FieldTable& table, std::size_t n_owned,
                       const CheckpointMeta& meta) {
+  write_checkpoint(path, comm, {{"state", &table, n_owned}}, meta);
+}
+
+void write_checkpoint(const std::string& path, MPI_Comm comm, const std::vector<CheckpointTable>& tables,
+                      const CheckpointMeta& meta) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
@@ -90,13 +96,16 @@ void write_checkpoint(const std::string& path, MPI_Comm comm, const FieldTable& 
     file.write_attribute("/", "external_work", meta.external_work);
     file.write_attribute("/", "initial_total_energy", meta.initial_total_energy);
     file.write_attribute("/", "energy_scale", meta.energy_scale);
+    file.write_attribute("/", "hourglass_energy", meta.hourglass_energy);
     file.write_attribute("/", "deck_digest", meta.digest);
     file.write_attribute("/", "ranks", size);
     file.write_attribute("/", "hvi_version", std::string(HVI_VERSION));
-    for (int c = 0; c < table.column_count(); ++c) {
-      if (!(table.info(c).flags & kPersistent)) continue;
-      dispatch(table.info(c).type, [&](auto tag) { write_column<decltype(tag)>(file, table, c, n_owned); });
-    }
+    for (const CheckpointTable& t : tables)
+      for (int c = 0; c < t.table->column_count(); ++c) {
+        if (!(t.table->info(c).flags & kPersistent)) continue;
+        dispatch(t.table->info(c).type,
+                 [&](auto tag) { write_column<decltype(tag)>(file, t.group, *t.table, c, t.n_owned); });
+      }
     file.write_blob("/deck/sources", encode_sources(meta.sources));
     file.write_blob("/driver/schedule", meta.schedule);
     file.close();
@@ -123,27 +132,34 @@ CheckpointMeta read_checkpoint_meta(const std::string& path, MPI_Comm comm) {
   meta.external_work = file.read_attribute_double("/", "external_work");
   meta.initial_total_energy = file.read_attribute_double("/", "initial_total_energy");
   meta.energy_scale = file.read_attribute_double("/", "energy_scale");
+  if (file.has_attribute("/", "hourglass_energy"))
+    meta.hourglass_energy = file.read_attribute_double("/", "hourglass_energy");
   meta.digest = file.read_attribute_string("/", "deck_digest");
   meta.sources = decode_sources(file.read_blob("/deck/sources"));
   meta.schedule = file.read_blob("/driver/schedule");
   return meta;
 }
 
-void read_checkpoint_rows(const std::string& path, MPI_Comm comm, FieldTable& table, std::size_t& n_owned) {
+void read_checkpoint_rows(const std::string& path, MPI_Comm comm, FieldTable& table, std::size_t& n_owned,
+                          const std::string& group) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   const H5File file = H5File::open_read(path, comm);
-  const std::int64_t total = file.rows("/state/id");
+  const std::int64_t total = file.rows("/" + group + "/id");
   const std::int64_t first = total * rank / size;
   const std::int64_t count = total * (rank + 1) / size - first;
   table.resize(0);
   table.resize(static_cast<std::size_t>(count));
   for (int c = 0; c < table.column_count(); ++c) {
     if (!(table.info(c).flags & kPersistent)) continue;
-    dispatch(table.info(c).type, [&](auto tag) { read_column<decltype(tag)>(file, table, c, first, count); });
+    dispatch(table.info(c).type, [&](auto tag) { read_column<decltype(tag)>(file, group, table, c, first, count); });
   }
   n_owned = static_cast<std::size_t>(count);
+}
+
+bool checkpoint_has_group(const std::string& path, MPI_Comm comm, const std::string& group) {
+  return H5File::open_read(path, comm).exists("/" + group);
 }
 
 }  // namespace hvi::io

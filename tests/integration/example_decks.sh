@@ -3,7 +3,8 @@
 # each decks/*.toml opens with a header comment, passes `hvi check`, and runs 5 steps on 2 ranks
 # with exit code 0, writing the OUTPUT.md files: output.xdmf, output_000000.h5 (start),
 # output_000001.h5 (end), history.csv (header + rows up to step 5), run.log (ending "done: 5 steps")
-# and the end-of-run checkpoint_000000005.h5.
+# and the end-of-run checkpoint_000000005.h5; output.xdmf takes the particle or node positions of
+# both output files.
 #
 # Usage (tests/CMakeLists.txt): bash example_decks.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
 set -u
@@ -66,7 +67,8 @@ for deck in "${decks[@]}"; do
   fi
   if [[ -f $out/output.xdmf ]]; then
     for file in output_000000.h5 output_000001.h5; do
-      grep -q ">$file:/particles/position<" "$out/output.xdmf" || fail "$name: output.xdmf does not reference $file"
+      grep -q -E ">$file:/(particles/position|mesh/node_position)<" "$out/output.xdmf" ||
+        fail "$name: output.xdmf does not reference $file"
     done
   fi
 done

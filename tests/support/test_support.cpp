@@ -55,10 +55,12 @@ deck::Model parse_deck_text(const std::string& dir, const std::string& name, con
   return deck::parse_deck(path, deck::local_file_reader(), options);
 }
 
-GatheredState gather_state(const driver::Simulation& sim) {
-  const MPI_Comm comm = sim.comm();
-  const sph::ParticleSet& p = sim.particles();
-  const int n = static_cast<int>(p.n_owned);
+namespace {
+
+// Rows [0, n) of ids, positions and velocities gathered on rank 0, sorted by id.
+GatheredState gather_rows(MPI_Comm comm, std::size_t n_owned, std::span<const std::uint64_t> id,
+                          std::span<const double> position, std::span<const double> velocity) {
+  const int n = static_cast<int>(n_owned);
   const int size = comm_size(comm);
   std::vector<int> counts(size), displs(size);
   MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
@@ -68,7 +70,7 @@ GatheredState gather_state(const driver::Simulation& sim) {
     total += counts[r];
   }
   std::vector<std::uint64_t> ids(total);
-  MPI_Gatherv(p.id().data(), n, MPI_UINT64_T, ids.data(), counts.data(), displs.data(), MPI_UINT64_T, 0, comm);
+  MPI_Gatherv(id.data(), n, MPI_UINT64_T, ids.data(), counts.data(), displs.data(), MPI_UINT64_T, 0, comm);
   auto gather3 = [&](std::span<const double> local) {
     std::vector<int> c3(size), d3(size);
     for (int r = 0; r < size; ++r) {
@@ -79,8 +81,8 @@ GatheredState gather_state(const driver::Simulation& sim) {
     MPI_Gatherv(local.data(), 3 * n, MPI_DOUBLE, all.data(), c3.data(), d3.data(), MPI_DOUBLE, 0, comm);
     return all;
   };
-  const std::vector<double> x = gather3(p.f64(p.col.position));
-  const std::vector<double> v = gather3(p.f64(p.col.velocity));
+  const std::vector<double> x = gather3(position);
+  const std::vector<double> v = gather3(velocity);
   GatheredState state;
   if (comm_rank(comm) != 0) return state;
   std::vector<int> order(total);
@@ -94,6 +96,19 @@ GatheredState gather_state(const driver::Simulation& sim) {
     }
   }
   return state;
+}
+
+}  // namespace
+
+GatheredState gather_state(const driver::Simulation& sim) {
+  const sph::ParticleSet& p = sim.particles();
+  return gather_rows(sim.comm(), p.n_owned, p.id(), p.f64(p.col.position), p.f64(p.col.velocity));
+}
+
+GatheredState gather_nodes(const driver::Simulation& sim) {
+  const fem::NodeSet& nodes = sim.fem()->nodes();
+  return gather_rows(sim.comm(), nodes.n_owned, nodes.id(), nodes.f64(nodes.col.position),
+                     nodes.f64(nodes.col.velocity));
 }
 
 double relative_l2(const std::vector<double>& a, const std::vector<double>& b) {
@@ -111,12 +126,17 @@ double relative_l2(const std::vector<double>& a, const std::vector<double>& b) {
 
 namespace hvi::test {
 
-GatheredState read_output(const std::string& path) {
+GatheredState read_output(const std::string& path) { return read_output_rows(path, "particles", ""); }
+
+GatheredState read_mesh_output(const std::string& path) { return read_output_rows(path, "mesh", "node_"); }
+
+GatheredState read_output_rows(const std::string& path, const std::string& group, const std::string& prefix) {
   const io::H5File file = io::H5File::open_read(path, MPI_COMM_SELF);
-  const std::int64_t n = file.rows("/particles/id");
-  const auto ids = file.read_rows<std::uint64_t>("/particles/id", 0, n);
-  const auto x = file.read_rows<double>("/particles/position", 0, n);
-  const auto v = file.read_rows<double>("/particles/velocity", 0, n);
+  const std::string base = "/" + group + "/" + prefix;
+  const std::int64_t n = file.rows(base + "id");
+  const auto ids = file.read_rows<std::uint64_t>(base + "id", 0, n);
+  const auto x = file.read_rows<double>(base + "position", 0, n);
+  const auto v = file.read_rows<double>(base + "velocity", 0, n);
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return ids[a] < ids[b]; });

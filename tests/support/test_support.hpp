@@ -39,6 +39,8 @@ struct GatheredState {
   std::vector<double> velocity;  // [3 N], half-step velocities
 };
 GatheredState gather_state(const driver::Simulation& sim);
+// The same for the FE nodes (half-step velocities); the simulation must have a mesh.
+GatheredState gather_nodes(const driver::Simulation& sim);
 
 // sqrt(sum (a-b)^2) / sqrt(sum b^2)
 double relative_l2(const std::vector<double>& a, const std::vector<double>& b);
@@ -49,4 +51,8 @@ namespace hvi::test {
 // The particles of an hvi field output file, read on the calling rank alone, sorted by id
 // (velocity: the synchronised velocity written there).
 GatheredState read_output(const std::string& path);
+// The mesh nodes of a field output (/mesh/node_id, node_position, node_velocity), sorted by id.
+GatheredState read_mesh_output(const std::string& path);
+// Rows of /<group>/<prefix>id, <prefix>position, <prefix>velocity, sorted by id.
+GatheredState read_output_rows(const std::string& path, const std::string& group, const std::string& prefix);
 }  // namespace hvi::test

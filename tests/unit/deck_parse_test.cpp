@@ -157,6 +157,7 @@ TEST(DeckParse, CompleteDeckFillsSettings) {
   EXPECT_TRUE(model.sph.gradient_correction);  // defaults
   EXPECT_FALSE(model.sph.failure_visibility);
 
+  EXPECT_EQ(model.fem.element, ElementKind::OnePoint);
   EXPECT_EQ(model.fem.hourglass, HourglassKind::Stiffness);
   EXPECT_DOUBLE_EQ(model.fem.hourglass_coefficient, 0.05);
   EXPECT_DOUBLE_EQ(model.fem.bulk_linear, 0.1);
@@ -304,6 +305,13 @@ TEST(DeckParse, MinimalDeckTakesDefaults) {
   EXPECT_TRUE(model.materials.empty());
   EXPECT_TRUE(model.bodies.empty());
   EXPECT_EQ(model.sources.size(), 1u);
+}
+
+TEST(DeckParse, FemElementAndCflDefaults) {
+  EXPECT_DOUBLE_EQ(parse_deck("runs/minimal.toml", memory_reader({{"runs/minimal.toml", kMinimalDeck}})).fem_cfl(),
+                   0.67);
+  const Files files = {{"runs/minimal.toml", std::string(kMinimalDeck) + "[fem]\nelement = \"bbar\"\n"}};
+  EXPECT_EQ(parse_deck("runs/minimal.toml", memory_reader(files)).fem.element, ElementKind::BBar);
 }
 
 TEST(DeckParse, OutputDirFromDeckAsTyped) {

@@ -17,6 +17,7 @@ enum class Phase {
   Checkpoint,
   Fragments,          // fragment detection at field outputs
   Metrics,            // impact metrics at the end of a run
+  Elements,           // the FE element pass and its assembly
   Count
 };
 

@@ -71,7 +71,10 @@ struct SphSettings {
 };
 
 enum class HourglassKind { Viscous, Stiffness };
+// one_point: uniform-strain hexahedron + hourglass control; bbar: 2x2x2 points, mean dilatation.
+enum class ElementKind { OnePoint, BBar };
 struct FemSettings {
+  ElementKind element = ElementKind::OnePoint;
   HourglassKind hourglass = HourglassKind::Viscous;
   double hourglass_coefficient = 0.1;
   double bulk_linear = 0.06;
@@ -287,7 +290,11 @@ struct Model {
   // store it, so a restart rebuilds the exact same model.
   std::vector<std::pair<std::string, std::string>> sources;
 
+  // The CFL factors of particles and of elements: [run] cfl for both when given, else DECK.md's
+  // defaults (0.3 SPH, 0.67 FEM: the element step 3.2.17 is already the exact stability limit of
+  // an element, the particle estimate is not).
   double effective_cfl() const { return run.cfl.value_or(0.3); }
+  double fem_cfl() const { return run.cfl.value_or(0.67); }
 };
 
 }  // namespace hvi::deck

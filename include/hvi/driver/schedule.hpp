@@ -13,6 +13,7 @@ struct OutputRecord {
   double time = 0.0;
   std::string file;            // relative to the output folder
   std::int64_t particles = 0;
+  std::int64_t nodes = 0, elements = 0;  // the mesh (0: none)
 };
 
 struct Schedule {

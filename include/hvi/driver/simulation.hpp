@@ -17,6 +17,7 @@
 
 #include "hvi/contact/walls.hpp"
 #include "hvi/deck/model.hpp"
+#include "hvi/driver/fem_domain.hpp"
 #include "hvi/material/material_model.hpp"
 #include "hvi/parallel/decomposition.hpp"
 #include "hvi/sph/neighbour_list.hpp"
@@ -33,7 +34,8 @@ struct Clock {
 
 // Energy bookkeeping that survives restarts.
 struct EnergyLedger {
-  double external_work = 0.0;  // work done on the particles by walls (friction) and constraints
+  double external_work = 0.0;  // work done on the particles and nodes by walls (friction) and constraints
+  double hourglass_energy = 0.0;  // work done on the elements' hourglass control so far
   double initial_total = 0.0;  // total energy at t = 0
   double scale = 0.0;          // largest of |E_0|, KE, IE, |W| seen: normalises the energy error
 };
@@ -41,6 +43,9 @@ struct EnergyLedger {
 // Totals over all ranks at t^n (OUTPUT.md history.csv).
 struct Totals {
   double kinetic = 0.0, internal = 0.0, contact = 0.0, external_work = 0.0, total = 0.0;
+  // FE: hourglass energy (ledger), and the mass and frozen internal energy of eroded elements;
+  // total = kinetic + internal + contact + hourglass + eroded_energy - external_work.
+  double hourglass = 0.0, eroded_mass = 0.0, eroded_energy = 0.0;
   std::array<double, 3> momentum{0, 0, 0};
   double mass = 0.0;
   double energy_error = 0.0;   // (total - initial_total) / scale
@@ -59,8 +64,8 @@ struct BodyTotals {
 
 class Simulation {
  public:
-  // A new run (particles of every SPH body of the deck at t = 0), or, given a checkpoint, the run
-  // continued from it on however many ranks `comm` has.
+  // A new run (particles of every SPH body and the mesh of every FE body of the deck at t = 0), or,
+  // given a checkpoint, the run continued from it on however many ranks `comm` has.
   Simulation(const deck::Model& model, MPI_Comm comm, const std::string* checkpoint = nullptr);
 
   void compute_forces();
@@ -76,6 +81,8 @@ class Simulation {
   const sph::ParticleSet& particles() const { return particles_; }
   MPI_Comm comm() const { return comm_; }
   std::int64_t global_particle_count() const;
+  // The FE bodies' nodes and elements; nullptr when the deck has none.
+  const FemDomain* fem() const { return fem_.get(); }
   std::int64_t neighbour_rebuilds() const { return rebuilds_; }
   std::size_t pair_count() const { return list_.pair_count(); }
   // Synchronised velocity v^n of the owned rows, valid after kick() ([3 n_owned]).
@@ -94,6 +101,7 @@ class Simulation {
 
  private:
   void restore(const std::string& checkpoint);
+  void compute_forces_for_particles();
   void rebuild();
   bool total_lagrangian() const { return model_.sph.formulation == deck::Formulation::TotalLagrangian; }
   // Total-Lagrangian SPH (total_lagrangian.cpp, thesis 3.3.26-30).
@@ -117,6 +125,8 @@ class Simulation {
   std::vector<material::MaterialModel> materials_;
   std::vector<double> wave_modulus_;  // per material, rho0 c_L^2
   sph::ParticleSet particles_;
+  bool particles_present_ = false;  // any rank has particles: the SPH phases run
+  std::unique_ptr<FemDomain> fem_;
   parallel::Decomposition decomposition_;
   sph::NeighbourList list_;
   double support_ = 2.0;

@@ -1,0 +1,113 @@
+#pragma once
+// The hexahedral finite elements of a run (thesis 3.2) and their nodes, owned by Simulation, which
+// calls the phases below from its own compute_forces / kick / drift (simulation.hpp).
+//
+// Numbering: nodes and elements get global ids body by body, in deck order (64-bit, never change).
+// Distribution (element_partition.hpp): elements are cut by METIS on their face graph, once; a node
+// belongs to the lowest rank among its elements' ranks; each rank holds ghost copies of the nodes of
+// its elements that it does not own. Element rows are owned rows only; node rows are owned first,
+// then ghosts, and the element connectivity holds node rows of this rank.
+// Assembly (DESIGN.md "One time step"): owner -> ghost broadcast of x^n, v^{n-1/2}; the element pass
+// on owned elements adds forces to owned and ghost node rows; the ghost rows are summed onto their
+// owners (PetscSF Reduce SUM). The lumped masses are assembled the same way once, at setup.
+#include <mpi.h>
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hvi/deck/model.hpp"
+#include "hvi/fem/element_set.hpp"
+#include "hvi/fem/node_set.hpp"
+#include "hvi/material/material_model.hpp"
+#include "hvi/parallel/halo_plan.hpp"
+
+namespace hvi::driver {
+
+// This rank's part of the energies and momentum of the mesh at t^n (the caller reduces them).
+struct FemKickSums {
+  double kinetic = 0.0;
+  double internal = 0.0;              // sum m e over the active elements
+  double constraint_work_to_step = 0.0, constraint_work_after_step = 0.0;
+  double momentum[3] = {0, 0, 0};
+  double mass = 0.0;                  // of the owned nodes: the whole mesh mass, eroded elements included
+  double hourglass_work = 0.0;        // done on the hourglass control by the last element pass
+  double eroded_mass = 0.0;           // mass of the eroded elements (it stays on their nodes)
+  double eroded_energy = 0.0;         // sum m e over the eroded elements: frozen when they eroded
+};
+
+class FemDomain {
+ public:
+  // The meshes of the deck's FE bodies at t = 0 (geometry::generate_hex_mesh), with the deck's
+  // body velocities, [[initial]] and [[boundary]] conditions applied. Collective.
+  FemDomain(const deck::Model& model, std::span<const material::MaterialModel> materials, MPI_Comm comm);
+  // The mesh of a checkpoint (groups mesh_nodes and mesh_elements), redistributed over comm.
+  FemDomain(const deck::Model& model, std::span<const material::MaterialModel> materials, MPI_Comm comm,
+            const std::string& checkpoint);
+  FemDomain(const FemDomain&) = delete;
+  FemDomain& operator=(const FemDomain&) = delete;
+
+  // The element pass at t^n = time (dt_prev = t^n - t^{n-1}; 0 on the first pass): material update,
+  // nodal forces, assembly onto the owners. Collective.
+  void compute_forces(double dt_prev, double time);
+  // Half kicks of the owned nodes as in Simulation::kick (constraints included); adds this rank's
+  // sums at t^n. final: only the first half, nothing is advanced.
+  void kick(double first, double second, bool final, FemKickSums& sums);
+  // x^{n+1} = x^n + dt v^{n+1/2} for the owned nodes; false when a position is not finite.
+  bool drift(double dt);
+  // This rank's stable step: cfl times the smallest element step (3.2.17) of the last pass, or of
+  // the initial state before the first one.
+  double time_step() const;
+
+  // Per deck body b: adds the momentum and mass of its owned nodes at t^n to
+  // sums[stride b + momentum_at + c] and sums[stride b + mass_at].
+  void add_body_sums(std::span<double> sums, int stride, int momentum_at, int mass_at) const;
+
+  const fem::NodeSet& nodes() const { return nodes_; }
+  const fem::ElementSet& elements() const { return elements_; }
+  // Synchronised velocity v^n of the owned nodes, valid after kick() ([3 n_owned]).
+  const std::vector<double>& velocity_at_step() const { return velocity_at_step_; }
+  // The row of every local node (owned and ghost) in a field output, which holds the owned nodes
+  // of every rank in rank order.
+  std::span<const std::int64_t> node_file_rows() const { return node_file_row_; }
+  std::int64_t global_nodes() const { return global_nodes_; }
+  std::int64_t global_elements() const { return global_elements_; }
+
+  // The owned element rows with the connectivity as global node ids (checkpoint layout).
+  FieldTable elements_for_checkpoint() const;
+
+ private:
+  // Global mesh topology, the same on every rank: connectivity by global element id (global node
+  // ids), the element ranks and node owners. Used at setup only.
+  struct Topology {
+    std::vector<std::int64_t> connectivity;
+    std::int64_t n_nodes = 0;
+    std::vector<std::int32_t> element_rank, node_owner;
+  };
+  void partition(Topology& topology);
+  // Ghost nodes, the halo plan, connectivity as local rows and the file rows. Owned element and
+  // node rows must hold their state, sorted by id, the connectivity as global ids.
+  void build_halo(const Topology& topology);
+  void apply_initial_conditions(const deck::Model& model);
+  void apply_constraints(const deck::Model& model);
+  void assemble_masses();
+  void estimate_initial_time_step();
+  void count_globals();
+
+  const deck::Model& model_;
+  std::span<const material::MaterialModel> materials_;
+  MPI_Comm comm_;
+  int rank_ = 0, size_ = 1;
+  double cfl_ = 0.67;
+  fem::NodeSet nodes_;
+  fem::ElementSet elements_;
+  parallel::HaloPlan halo_;
+  std::vector<std::int64_t> node_file_row_;
+  std::vector<double> velocity_at_step_;
+  std::int64_t global_nodes_ = 0, global_elements_ = 0;
+  double element_time_step_ = 0.0;  // smallest critical step of the last pass on this rank
+  double hourglass_work_ = 0.0;     // of the last pass on this rank
+};
+
+}  // namespace hvi::driver

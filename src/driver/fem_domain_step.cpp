@@ -1,0 +1,99 @@
+// FemDomain: the phases of one time step (fem_domain.hpp, simulation.hpp).
+#include <algorithm>
+#include <cmath>
+
+#include "hvi/driver/fem_domain.hpp"
+#include "hvi/fem/element_forces.hpp"
+
+namespace hvi::driver {
+
+void FemDomain::compute_forces(double dt_prev, double time) {
+  const fem::NodeColumns& col = nodes_.col;
+  halo_.bcast(nodes_.table, {col.position, col.velocity});
+  auto force = nodes_.f64(col.force);
+  std::fill(force.begin(), force.end(), 0.0);
+  fem::ElementForceInput in;
+  in.node_position = nodes_.f64(col.position);
+  in.node_velocity = nodes_.f64(col.velocity);
+  in.dt = dt_prev;
+  in.time = time;
+  in.materials = materials_;
+  in.settings = model_.fem;
+  in.first = 0;
+  in.last = elements_.n_owned;
+  const fem::ElementForceResult result = fem::calc_forces_for_elements(in, elements_, force);
+  halo_.reduce_sum(nodes_.table, {col.force});
+  element_time_step_ = result.min_time_step;
+  hourglass_work_ = result.hourglass_work;
+}
+
+void FemDomain::kick(double first, double second, bool final, FemKickSums& sums) {
+  // The same two half kicks and constraint impulses as the particles' (Simulation::kick).
+  const fem::NodeColumns& col = nodes_.col;
+  const std::size_t n = nodes_.n_owned;
+  const auto mass = nodes_.f64(col.mass), force = nodes_.f64(col.force), fixed_v = nodes_.f64(col.fix_velocity);
+  const auto mask = nodes_.u8(col.fix_mask);
+  auto v = nodes_.f64(col.velocity);
+  velocity_at_step_.resize(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = mass[i];
+    for (int c = 0; c < 3; ++c) {
+      const double a = force[3 * i + c] / m;
+      const double v_old = v[3 * i + c];
+      double v_step = v_old + first * a;
+      double v_new = v_step + second * a;
+      if (mask[i] & (1u << c)) {
+        const double v_set = fixed_v[3 * i + c];
+        sums.constraint_work_to_step += m * (v_set - v_step) * 0.5 * (v_old + v_set);
+        sums.constraint_work_after_step -= m * second * a * v_set;
+        v_step = v_new = v_set;
+      }
+      velocity_at_step_[3 * i + c] = v_step;
+      sums.kinetic += 0.5 * m * v_step * v_step;
+      sums.momentum[c] += m * v_step;
+      if (!final) v[3 * i + c] = v_new;
+    }
+    sums.mass += m;
+  }
+  // Element energies at t^n: the pass has brought them there. An eroded element keeps its last
+  // internal energy (and its mass stays on its nodes): booked apart, so the total stays whole.
+  const auto emass = elements_.f64(elements_.col.mass), e = elements_.f64(elements_.col.internal_energy);
+  const auto eroded = elements_.u8(elements_.col.eroded);
+  const int P = elements_.points();
+  for (std::size_t i = 0; i < elements_.n_owned; ++i) {
+    double me = 0.0;
+    for (int g = 0; g < P; ++g) me += emass[i] / P * e[P * i + g];
+    if (eroded[i]) {
+      sums.eroded_mass += emass[i];
+      sums.eroded_energy += me;
+    } else {
+      sums.internal += me;
+    }
+  }
+  sums.hourglass_work += hourglass_work_;
+}
+
+bool FemDomain::drift(double dt) {
+  auto x = nodes_.f64(nodes_.col.position);
+  const auto v = nodes_.f64(nodes_.col.velocity);
+  bool finite = true;
+  for (std::size_t k = 0; k < 3 * nodes_.n_owned; ++k) {
+    x[k] += dt * v[k];
+    finite &= std::isfinite(x[k]);
+  }
+  return finite;
+}
+
+double FemDomain::time_step() const { return cfl_ * element_time_step_; }
+
+void FemDomain::add_body_sums(std::span<double> sums, int stride, int momentum_at, int mass_at) const {
+  const auto mass = nodes_.f64(nodes_.col.mass);
+  const auto body = nodes_.i32(nodes_.col.body);
+  for (std::size_t i = 0; i < nodes_.n_owned; ++i) {
+    double* s = &sums[static_cast<std::size_t>(stride) * body[i]];
+    for (int c = 0; c < 3; ++c) s[momentum_at + c] += mass[i] * velocity_at_step_[3 * i + c];
+    s[mass_at] += mass[i];
+  }
+}
+
+}  // namespace hvi::driver

@@ -1,0 +1,23 @@
+#include "hvi/fem/node_set.hpp"
+
+namespace hvi::fem {
+
+NodeSet::NodeSet() {
+  auto state = [this](const char* name, FieldType type, int components) {
+    return table.add_column(name, type, components, kPersistent);
+  };
+  col.id = state("id", FieldType::U64, 1);
+  col.body = state("body", FieldType::I32, 1);
+  // The material of the node's first element: walls take their penalty stiffness from it.
+  col.material = state("material", FieldType::I32, 1);
+  col.fix_mask = state("fix_mask", FieldType::U8, 1);  // bit c: velocity component c is prescribed
+  col.position = state("position", FieldType::F64, 3);
+  col.velocity = state("velocity", FieldType::F64, 3);  // v^{n-1/2}
+  col.initial_position = state("initial_position", FieldType::F64, 3);
+  col.fix_velocity = state("fix_velocity", FieldType::F64, 3);
+  col.mass = state("mass", FieldType::F64, 1);  // lumped, summed over the node's elements on all ranks
+  col.force = table.add_column("force", FieldType::F64, 3, kScratch);
+  col.file_row = table.add_column("file_row", FieldType::I64, 1, kScratch);
+}
+
+}  // namespace hvi::fem

@@ -1,0 +1,89 @@
+// Results of the FE time loop do not depend on the number of ranks: a copper cylinder meshed with
+// hexahedra hits a rigid base (its bottom nodes held in z) at 300 m/s with some sideways velocity,
+// and a steel block (a second FE body, so global ids run across bodies) is squeezed by a moving
+// boundary. 100 steps on all ranks of the test and, independently, on rank 0 alone: node positions
+// and velocities matched by id agree to a relative L2 of 1e-10 (round-off only: the ranks sum the
+// element forces on shared nodes in another order).
+// ranks: 2 3
+#include <gtest/gtest.h>
+
+#include "hvi/driver/simulation.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+constexpr const char* kDeck = R"(
+[run]
+end_time = 1.0
+[fem]
+hourglass = { kind = "stiffness", coefficient = 0.05 }
+[[material]]
+name = "copper"
+include = "materials/copper_linear_hardening.toml"
+[[material]]
+name = "steel"
+include = "materials/steel_linear_hardening.toml"
+[[body]]
+name = "bar"
+material = "copper"
+method = "fem"
+spacing = 1e-3
+shape = { kind = "cylinder", radius = 3e-3, length = 12e-3, base = [0, 0, 0], axis = [0, 0, 1] }
+velocity = [20, 0, -300]
+[[body]]
+name = "block"
+material = "steel"
+method = "fem"
+spacing = 1e-3
+shape = { kind = "box", min = [10e-3, 0, 0], max = [16e-3, 4e-3, 4e-3] }
+[[boundary]]
+body = "bar"
+region = { kind = "box", min = [-1, -1, -1], max = [1, 1, 1e-6] }
+fix = ["z"]
+[[boundary]]
+body = "block"
+region = { kind = "box", min = [15.9e-3, -1, -1], max = [1, 1, 1] }
+fix = ["x", "y", "z"]
+velocity = [-100, 0, 0]
+[[boundary]]
+body = "block"
+region = { kind = "box", min = [-1, -1, -1], max = [10.1e-3, 1, 1] }
+fix = ["x"]
+)";
+
+hvi::test::GatheredState run_steps(const hvi::deck::Model& model, MPI_Comm comm, int steps, double* energy_error) {
+  hvi::driver::Simulation sim(model, comm);
+  for (int s = 0; s < steps; ++s) {
+    sim.compute_forces();
+    sim.kick(false);
+    sim.drift();
+  }
+  *energy_error = sim.totals().energy_error;
+  return hvi::test::gather_nodes(sim);
+}
+
+TEST(FemRankEquivalence, HundredStepsMatchOneRank) {
+  const std::string dir = hvi::test::scratch_dir("fem_rank_equivalence_np" + std::to_string(hvi::test::comm_size()));
+  const hvi::deck::Model model = hvi::test::parse_deck_text(dir, "impact.toml", kDeck);
+  double error_parallel = 0.0, error_serial = 0.0;
+  const auto parallel = run_steps(model, MPI_COMM_WORLD, 100, &error_parallel);
+  if (hvi::test::comm_rank() == 0) {
+    const auto serial = run_steps(model, MPI_COMM_SELF, 100, &error_serial);
+    ASSERT_EQ(parallel.id, serial.id);
+    ASSERT_FALSE(parallel.id.empty());
+    const double dx = hvi::test::relative_l2(parallel.position, serial.position);
+    const double dv = hvi::test::relative_l2(parallel.velocity, serial.velocity);
+    EXPECT_LT(dx, 1e-10);
+    EXPECT_LT(dv, 1e-10);
+    std::printf("FE nodes after 100 steps, %d ranks vs 1: relative L2 position %.3e velocity %.3e; "
+                "energy error %.3e (1 rank %.3e)\n",
+                hvi::test::comm_size(), dx, dv, error_parallel, error_serial);
+    // The impact happened: the bar's nodes were slowed down.
+    double vz = 0.0;
+    for (std::size_t i = 0; i < parallel.id.size(); ++i) vz += parallel.velocity[3 * i + 2];
+    EXPECT_GT(vz, -300.0 * static_cast<double>(parallel.id.size()));
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+}
+
+}  // namespace

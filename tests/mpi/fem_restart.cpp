@@ -1,0 +1,134 @@
+// Restart of an FE run: 2N steps equal N steps + restart + N steps, also restarting on another rank
+// count (the mesh is redistributed from the checkpoint), to 1e-12 on the final field output's
+// node positions and velocities matched by id; the energy history continues where it stopped.
+// The deck mixes an SPH body with the FE one, so the checkpoint holds all three tables.
+// ranks: 1 2
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "hvi/driver/run.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kDeck = R"(
+[run]
+end_time = 1.0
+[output]
+interval = 1e-7
+[checkpoint]
+keep = 5
+[[material]]
+name = "copper"
+include = "materials/copper_linear_hardening.toml"
+[[body]]
+name = "bar"
+material = "copper"
+method = "fem"
+spacing = 1e-3
+shape = { kind = "cylinder", radius = 3e-3, length = 10e-3, base = [0, 0, 0], axis = [0, 0, 1] }
+velocity = [0, 0, -400]
+[[body]]
+name = "blob"
+material = "copper"
+spacing = 1e-3
+shape = { kind = "sphere", radius = 2e-3, center = [0, 0, 20e-3] }
+[[boundary]]
+body = "bar"
+region = { kind = "box", min = [-1, -1, -1], max = [1, 1, 1e-6] }
+fix = ["z"]
+)";
+
+constexpr int kHalf = 30;
+
+std::string last_output(const std::string& dir) {
+  std::string last;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("output_", 0) == 0 && entry.path().extension() == ".h5" && name > last) last = name;
+  }
+  return dir + "/" + last;
+}
+
+std::string checkpoint_at(const std::string& dir, int step) {
+  char name[48];
+  std::snprintf(name, sizeof name, "checkpoint_%09d.h5", step);
+  return dir + "/" + name;
+}
+
+void run(MPI_Comm comm, const std::string& deck, const std::string& out, int max_steps,
+         const std::string& restart = "") {
+  hvi::driver::RunOptions options;
+  options.deck = deck;
+  options.out_dir = out;
+  options.max_steps = max_steps;
+  if (!restart.empty()) options.restart = restart;
+  hvi::driver::run(options, comm);
+}
+
+void expect_same(const std::string& a, const std::string& b) {
+  const auto x = hvi::test::read_mesh_output(a), y = hvi::test::read_mesh_output(b);
+  ASSERT_EQ(x.id, y.id);
+  ASSERT_FALSE(x.id.empty());
+  const double dx = hvi::test::relative_l2(x.position, y.position);
+  const double dv = hvi::test::relative_l2(x.velocity, y.velocity);
+  EXPECT_LT(dx, 1e-12) << a << " vs " << b;
+  EXPECT_LT(dv, 1e-12) << a << " vs " << b;
+  std::printf("%s vs %s: node position %.2e velocity %.2e\n", a.c_str(), b.c_str(), dx, dv);
+}
+
+// The last row of history.csv, as text.
+std::string last_history_row(const std::string& dir) {
+  std::ifstream in(dir + "/history.csv");
+  std::string line, last;
+  while (std::getline(in, line)) last = line;
+  return last;
+}
+
+std::vector<double> parse_row(const std::string& row) {
+  std::vector<double> values;
+  std::stringstream in(row);
+  std::string cell;
+  while (std::getline(in, cell, ',')) values.push_back(std::stod(cell));
+  return values;
+}
+
+TEST(FemRestart, RestartedRunsMatchUninterruptedOne) {
+  const int size = hvi::test::comm_size();
+  const std::string dir = hvi::test::scratch_dir("fem_restart_np" + std::to_string(size));
+  const std::string deck = dir + "/bar.toml";
+  hvi::test::write_text_file(deck, kDeck);
+
+  run(MPI_COMM_WORLD, deck, dir + "/straight", 2 * kHalf);
+  run(MPI_COMM_WORLD, deck, dir + "/split", kHalf);
+  run(MPI_COMM_WORLD, deck, dir + "/split", 2 * kHalf, checkpoint_at(dir + "/split", kHalf));
+  if (hvi::test::comm_rank() == 0) {
+    run(MPI_COMM_SELF, deck, dir + "/self_half", kHalf);
+    run(MPI_COMM_SELF, deck, dir + "/other_count", 2 * kHalf, checkpoint_at(dir + "/split", kHalf));
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  run(MPI_COMM_WORLD, deck, dir + "/self_half", 2 * kHalf, checkpoint_at(dir + "/self_half", kHalf));
+
+  if (hvi::test::comm_rank() == 0) {
+    const std::string reference = last_output(dir + "/straight");
+    expect_same(last_output(dir + "/split"), reference);
+    expect_same(last_output(dir + "/other_count"), reference);
+    expect_same(last_output(dir + "/self_half"), reference);
+    // Energies (kinetic, internal, total, hourglass) at the end agree too: the hourglass energy is
+    // carried in the checkpoint.
+    const auto a = parse_row(last_history_row(dir + "/straight"));
+    const auto b = parse_row(last_history_row(dir + "/other_count"));
+    ASSERT_EQ(a.size(), b.size());
+    for (const int column : {3, 4, 6, 13})
+      EXPECT_NEAR(a[column], b[column], 1e-9 * std::abs(a[column]) + 1e-300) << "history column " << column;
+    EXPECT_GT(a[13], 0.0) << "the run should have done hourglass work";
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+}
+
+}  // namespace
