@@ -59,12 +59,6 @@ FemDomain::FemDomain(const deck::Model& model, std::span<const material::Materia
     : model_(model), materials_(materials), comm_(comm), cfl_(model.fem_cfl()), elements_(formulation_of(model.fem)) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size_);
-  if (!model.walls.empty())
-    for (const deck::Body& body : model.bodies)
-      if (body.method == deck::Method::Fem)
-        throw InputError(model.walls.front().where, "wall",
-                         "[[wall]] acts on SPH bodies only in this version; FE body '" + body.name +
-                             "' would pass through it");
   // Every rank builds the whole mesh: generation is deterministic, and the partition needs the
   // global element graph anyway (memory O(mesh) per rank at setup, freed afterwards).
   Topology topology;

@@ -27,6 +27,26 @@ void FemDomain::compute_forces(double dt_prev, double time) {
   hourglass_work_ = result.hourglass_work;
 }
 
+contact::WallResult FemDomain::calc_wall_forces(std::span<const double> wave_modulus, double dt_kick) {
+  const fem::NodeColumns& col = nodes_.col;
+  const std::size_t n = nodes_.n_owned;
+  const auto body = nodes_.i32(col.body);
+  std::vector<double> spacing(n), radius(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) spacing[i] = model_.bodies[body[i]].spacing;
+  contact::WallInput in;
+  in.position = nodes_.f64(col.position);
+  in.velocity = nodes_.f64(col.velocity);
+  in.mass = nodes_.f64(col.mass);
+  in.spacing = spacing;
+  in.contact_radius = radius;
+  in.material = nodes_.i32(col.material);
+  in.wave_modulus = wave_modulus;
+  in.n = n;
+  in.dt_kick = dt_kick;
+  wall_force_.assign(3 * n, 0.0);
+  return contact::calc_wall_forces_for_particles(model_.walls, in, wall_force_);
+}
+
 void FemDomain::kick(double first, double second, bool final, FemKickSums& sums) {
   // The same two half kicks and constraint impulses as the particles' (Simulation::kick).
   const fem::NodeColumns& col = nodes_.col;
@@ -38,7 +58,7 @@ void FemDomain::kick(double first, double second, bool final, FemKickSums& sums)
   for (std::size_t i = 0; i < n; ++i) {
     const double m = mass[i];
     for (int c = 0; c < 3; ++c) {
-      const double a = force[3 * i + c] / m;
+      const double a = (force[3 * i + c] + (wall_force_.empty() ? 0.0 : wall_force_[3 * i + c])) / m;
       const double v_old = v[3 * i + c];
       double v_step = v_old + first * a;
       double v_new = v_step + second * a;

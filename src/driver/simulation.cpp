@@ -20,6 +20,15 @@ namespace {
 // whose surroundings change abruptly (a shock arriving in cold material) is not overrun.
 constexpr double kMaxStepGrowth = 1.2;
 
+// The walls' result over particles and nodes together.
+void add_wall_result(contact::WallResult& into, const contact::WallResult& more) {
+  into.contact_energy += more.contact_energy;
+  into.friction_power += more.friction_power;
+  into.stiffest_frequency = std::max(into.stiffest_frequency, more.stiffest_frequency);
+  into.normal_force.resize(std::max(into.normal_force.size(), more.normal_force.size()), 0.0);
+  for (std::size_t w = 0; w < more.normal_force.size(); ++w) into.normal_force[w] += more.normal_force[w];
+}
+
 double max_over_ranks(double local, MPI_Comm comm) {
   double global = 0.0;
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, comm);
@@ -129,10 +138,18 @@ void Simulation::compute_forces() {
       compute_forces_total_lagrangian();
     else
       compute_forces_for_particles();
+  } else {
+    wall_ = {};
   }
   if (fem_) {
-    ScopedPhase phase(Phase::Elements);
-    fem_->compute_forces(clock_.dt_prev, clock_.time);
+    {
+      ScopedPhase phase(Phase::Elements);
+      fem_->compute_forces(clock_.dt_prev, clock_.time);
+    }
+    if (!model_.walls.empty()) {
+      ScopedPhase phase(Phase::Contact);
+      add_wall_result(wall_, fem_->calc_wall_forces(wave_modulus_, 0.5 * (clock_.dt_prev + clock_.dt)));
+    }
   }
 }
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "hvi/contact/walls.hpp"
 #include "hvi/deck/model.hpp"
 #include "hvi/fem/element_set.hpp"
 #include "hvi/fem/node_set.hpp"
@@ -51,6 +52,10 @@ class FemDomain {
   // The element pass at t^n = time (dt_prev = t^n - t^{n-1}; 0 on the first pass): material update,
   // nodal forces, assembly onto the owners. Collective.
   void compute_forces(double dt_prev, double time);
+  // The [[wall]] penalty forces on the owned nodes (contact/walls.hpp, with each node as a particle
+  // of its body's spacing and contact radius 0: a node touches a wall when it crosses it, so a body
+  // meshed against a wall starts in contact without force). They act in the next kick.
+  contact::WallResult calc_wall_forces(std::span<const double> wave_modulus, double dt_kick);
   // Half kicks of the owned nodes as in Simulation::kick (constraints included); adds this rank's
   // sums at t^n. final: only the first half, nothing is advanced.
   void kick(double first, double second, bool final, FemKickSums& sums);
@@ -105,6 +110,7 @@ class FemDomain {
   parallel::HaloPlan halo_;
   std::vector<std::int64_t> node_file_row_;
   std::vector<double> velocity_at_step_;
+  std::vector<double> wall_force_;  // [3 n_owned] of the last calc_wall_forces; empty without walls
   std::int64_t global_nodes_ = 0, global_elements_ = 0;
   double element_time_step_ = 0.0;  // smallest critical step of the last pass on this rank
   double hourglass_work_ = 0.0;     // of the last pass on this rank

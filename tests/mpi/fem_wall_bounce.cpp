@@ -1,0 +1,59 @@
+// An elastic FE block bouncing off a rigid wall: its nodes touch the wall through the penalty force
+// of the particles (contact radius 0). Total energy (penalty energy as contact energy) stays within
+// 1 %, and the block leaves the wall moving away from it with most of its kinetic energy.
+// ranks: 1 2
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hvi/driver/simulation.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+constexpr const char* kDeck = R"(
+[run]
+end_time = 12e-6
+[[material]]
+name = "steel"
+include = "materials/steel_elastic.toml"
+[[body]]
+name = "block"
+material = "steel"
+method = "fem"
+spacing = 1e-3
+shape = { kind = "box", min = [-5e-3, -5e-3, 0.1e-3], max = [5e-3, 5e-3, 10.1e-3] }
+velocity = [0, 0, -50]
+[[wall]]
+point = [0, 0, 0]
+normal = [0, 0, 1]
+)";
+
+TEST(FemWallBounce, BlockReboundsAndConservesEnergy) {
+  const std::string dir = hvi::test::scratch_dir("fem_wall_bounce_np" + std::to_string(hvi::test::comm_size()));
+  const hvi::deck::Model model = hvi::test::parse_deck_text(dir, "block.toml", kDeck);
+  hvi::driver::Simulation sim(model, MPI_COMM_WORLD);
+  double worst = 0.0, peak_force = 0.0;
+  while (sim.clock().time < model.run.end_time * (1.0 - 1e-12)) {
+    sim.compute_forces();
+    sim.kick(false);
+    worst = std::max(worst, std::abs(sim.totals().energy_error));
+    peak_force = std::max(peak_force, sim.totals().wall_force[0]);
+    sim.drift();
+  }
+  sim.compute_forces();
+  sim.kick(true);
+  const hvi::driver::Totals& t = sim.totals();
+  const double ke0 = 0.5 * t.mass * 50.0 * 50.0;
+  if (hvi::test::comm_rank() == 0)
+    std::printf("FE block on %d ranks: worst energy error %.2e, peak wall force %.3e N, final momentum z %.4e "
+                "(initial %.4e), kinetic energy %.1f %% of the initial\n",
+                hvi::test::comm_size(), worst, peak_force, t.momentum[2], -50.0 * t.mass, 100 * t.kinetic / ke0);
+  EXPECT_LT(worst, 0.01);
+  EXPECT_GT(peak_force, 0.0);
+  EXPECT_GT(t.momentum[2], 0.5 * 50.0 * t.mass);  // rebounded
+  EXPECT_GT(t.kinetic, 0.5 * ke0);
+  EXPECT_EQ(t.contact, 0.0);  // off the wall again
+}
+
+}  // namespace
