@@ -21,8 +21,13 @@ void FemDomain::compute_forces(double dt_prev, double time) {
   in.settings = model_.fem;
   in.first = 0;
   in.last = elements_.n_owned;
+  const auto energy = elements_.f64(elements_.col.internal_energy);
+  const auto eroded = elements_.u8(elements_.col.eroded);
+  energy_before_.assign(energy.begin(), energy.end());
+  eroded_before_.assign(eroded.begin(), eroded.end());
   const fem::ElementForceResult result = fem::calc_forces_for_elements(in, elements_, force);
   halo_.reduce_sum(nodes_.table, {col.force});
+  if (result.newly_eroded > 0) book_newly_eroded();
   element_time_step_ = result.min_time_step;
   hourglass_work_ = result.hourglass_work;
 }
@@ -45,6 +50,24 @@ contact::WallResult FemDomain::calc_wall_forces(std::span<const double> wave_mod
   in.dt_kick = dt_kick;
   wall_force_.assign(3 * n, 0.0);
   return contact::calc_wall_forces_for_particles(model_.walls, in, wall_force_);
+}
+
+void FemDomain::book_newly_eroded() {
+  // An element eroded by this pass has updated its energy over the step with the trapezoid of its
+  // last and new stresses, e^n = e^{n-1} + (W^{n-1} + W^n)/2 per unit mass, but its new forces are
+  // never applied: the nodes' kinetic energy sees only W^{n-1}/2. Its frozen energy is therefore
+  // taken at mid-step, (e^{n-1} + e^n)/2, which is e^{n-1} + W^{n-1}/2 when the two works are equal;
+  // with e^n the books would gain W^n/2 per eroded element (tests/mpi/fem_erosion_energy.cpp: an
+  // energy error of 2.8 % with e^n, 0.5 % with the mid-step value).
+  const auto eroded = elements_.u8(elements_.col.eroded);
+  auto energy = elements_.f64(elements_.col.internal_energy);
+  const int P = elements_.points();
+  for (std::size_t e = 0; e < elements_.n_owned; ++e)
+    if (eroded[e] && !eroded_before_[e])
+      for (int g = 0; g < P; ++g) {
+        const std::size_t k = static_cast<std::size_t>(P) * e + g;
+        energy[k] = 0.5 * (energy_before_[k] + energy[k]);
+      }
 }
 
 void FemDomain::kick(double first, double second, bool final, FemKickSums& sums) {

@@ -99,6 +99,8 @@ class FemDomain {
   void assemble_masses();
   void estimate_initial_time_step();
   void count_globals();
+  // Freezes the energy of the elements the last pass eroded at its mid-step value (fem_domain_step.cpp).
+  void book_newly_eroded();
 
   const deck::Model& model_;
   std::span<const material::MaterialModel> materials_;
@@ -110,6 +112,8 @@ class FemDomain {
   parallel::HaloPlan halo_;
   std::vector<std::int64_t> node_file_row_;
   std::vector<double> velocity_at_step_;
+  std::vector<double> energy_before_;          // element internal energies before the pass
+  std::vector<std::uint8_t> eroded_before_;    // and erosion flags
   std::vector<double> wall_force_;  // [3 n_owned] of the last calc_wall_forces; empty without walls
   std::int64_t global_nodes_ = 0, global_elements_ = 0;
   double element_time_step_ = 0.0;  // smallest critical step of the last pass on this rank
