@@ -8,7 +8,7 @@ NodeSet::NodeSet() {
   };
   col.id = state("id", FieldType::U64, 1);
   col.body = state("body", FieldType::I32, 1);
-  // The material of the node's first element: walls take their penalty stiffness from it.
+  // The material of the node's body: walls take their penalty stiffness from it.
   col.material = state("material", FieldType::I32, 1);
   col.fix_mask = state("fix_mask", FieldType::U8, 1);  // bit c: velocity component c is prescribed
   col.position = state("position", FieldType::F64, 3);

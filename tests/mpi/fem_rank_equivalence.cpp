@@ -3,7 +3,7 @@
 // and a steel block (a second FE body, so global ids run across bodies) is squeezed by a moving
 // boundary. 100 steps on all ranks of the test and, independently, on rank 0 alone: node positions
 // and velocities matched by id agree to a relative L2 of 1e-10 (round-off only: the ranks sum the
-// element forces on shared nodes in another order).
+// element forces on shared nodes in another order). Once with one-point elements, once with B-bar.
 // ranks: 2 3
 #include <gtest/gtest.h>
 
@@ -62,9 +62,9 @@ hvi::test::GatheredState run_steps(const hvi::deck::Model& model, MPI_Comm comm,
   return hvi::test::gather_nodes(sim);
 }
 
-TEST(FemRankEquivalence, HundredStepsMatchOneRank) {
-  const std::string dir = hvi::test::scratch_dir("fem_rank_equivalence_np" + std::to_string(hvi::test::comm_size()));
-  const hvi::deck::Model model = hvi::test::parse_deck_text(dir, "impact.toml", kDeck);
+void expect_rank_independent(const std::string& name, const std::string& deck) {
+  const std::string dir = hvi::test::scratch_dir(name + "_np" + std::to_string(hvi::test::comm_size()));
+  const hvi::deck::Model model = hvi::test::parse_deck_text(dir, "impact.toml", deck);
   double error_parallel = 0.0, error_serial = 0.0;
   const auto parallel = run_steps(model, MPI_COMM_WORLD, 100, &error_parallel);
   if (hvi::test::comm_rank() == 0) {
@@ -75,15 +75,25 @@ TEST(FemRankEquivalence, HundredStepsMatchOneRank) {
     const double dv = hvi::test::relative_l2(parallel.velocity, serial.velocity);
     EXPECT_LT(dx, 1e-10);
     EXPECT_LT(dv, 1e-10);
-    std::printf("FE nodes after 100 steps, %d ranks vs 1: relative L2 position %.3e velocity %.3e; "
+    std::printf("%s: FE nodes after 100 steps, %d ranks vs 1: relative L2 position %.3e velocity %.3e; "
                 "energy error %.3e (1 rank %.3e)\n",
-                hvi::test::comm_size(), dx, dv, error_parallel, error_serial);
+                name.c_str(), hvi::test::comm_size(), dx, dv, error_parallel, error_serial);
     // The impact happened: the bar's nodes were slowed down.
     double vz = 0.0;
     for (std::size_t i = 0; i < parallel.id.size(); ++i) vz += parallel.velocity[3 * i + 2];
     EXPECT_GT(vz, -300.0 * static_cast<double>(parallel.id.size()));
   }
   MPI_Barrier(MPI_COMM_WORLD);
+}
+
+TEST(FemRankEquivalence, HundredStepsMatchOneRank) { expect_rank_independent("fem_rank_equivalence", kDeck); }
+
+// The B-bar element: eight material points per element row (multi-component state columns).
+TEST(FemRankEquivalence, BBarHundredStepsMatchOneRank) {
+  std::string deck = kDeck;
+  const std::string fem = "[fem]\n";
+  deck.replace(deck.find(fem), fem.size(), fem + "element = \"bbar\"\n");
+  expect_rank_independent("fem_rank_equivalence_bbar", deck);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // Restart of an FE run: 2N steps equal N steps + restart + N steps, also restarting on another rank
 // count (the mesh is redistributed from the checkpoint), to 1e-12 on the final field output's
 // node positions and velocities matched by id; the energy history continues where it stopped.
-// The deck mixes an SPH body with the FE one, so the checkpoint holds all three tables.
+// The deck mixes an SPH body with the FE one, so the checkpoint holds all three tables. One-point
+// elements (their hourglass energy is checkpointed) and B-bar elements.
 // ranks: 1 2
 #include <gtest/gtest.h>
 
@@ -98,11 +99,12 @@ std::vector<double> parse_row(const std::string& row) {
   return values;
 }
 
-TEST(FemRestart, RestartedRunsMatchUninterruptedOne) {
+// hourglass: the elements have hourglass control (one-point), so its energy must have grown.
+void expect_restart_equivalence(const std::string& name, const std::string& deck_text, bool hourglass) {
   const int size = hvi::test::comm_size();
-  const std::string dir = hvi::test::scratch_dir("fem_restart_np" + std::to_string(size));
+  const std::string dir = hvi::test::scratch_dir(name + "_np" + std::to_string(size));
   const std::string deck = dir + "/bar.toml";
-  hvi::test::write_text_file(deck, kDeck);
+  hvi::test::write_text_file(deck, deck_text);
 
   run(MPI_COMM_WORLD, deck, dir + "/straight", 2 * kHalf);
   run(MPI_COMM_WORLD, deck, dir + "/split", kHalf);
@@ -126,9 +128,16 @@ TEST(FemRestart, RestartedRunsMatchUninterruptedOne) {
     ASSERT_EQ(a.size(), b.size());
     for (const int column : {3, 4, 6, 13})
       EXPECT_NEAR(a[column], b[column], 1e-9 * std::abs(a[column]) + 1e-300) << "history column " << column;
-    EXPECT_GT(a[13], 0.0) << "the run should have done hourglass work";
+    if (hourglass) EXPECT_GT(a[13], 0.0) << "the run should have done hourglass work";
   }
   MPI_Barrier(MPI_COMM_WORLD);
+}
+
+TEST(FemRestart, RestartedRunsMatchUninterruptedOne) { expect_restart_equivalence("fem_restart", kDeck, true); }
+
+// B-bar elements: their eight material points per row go through the checkpoint too.
+TEST(FemRestart, BBarRestartedRunsMatchUninterruptedOne) {
+  expect_restart_equivalence("fem_restart_bbar", std::string(kDeck) + "[fem]\nelement = \"bbar\"\n", false);
 }
 
 }  // namespace
