@@ -98,7 +98,7 @@ SphSettings parse_sph(const TableReader& sph) {
 }
 
 FemSettings parse_fem(const TableReader& fem) {
-  fem.reject_unknown_keys({"element", "hourglass", "bulk_viscosity"});
+  fem.reject_unknown_keys({"element", "hourglass", "bulk_viscosity", "erosion"});
   FemSettings settings;
   settings.element = fem.optional_choice("element", kElementKinds).value_or(settings.element);
   if (auto hourglass = fem.optional_table("hourglass")) {
@@ -112,6 +112,14 @@ FemSettings parse_fem(const TableReader& fem) {
     settings.bulk_linear = bulk->optional_number("linear", Range::at_least(0)).value_or(settings.bulk_linear);
     settings.bulk_quadratic =
         bulk->optional_number("quadratic", Range::at_least(0)).value_or(settings.bulk_quadratic);
+  }
+  if (auto erosion = fem.optional_table("erosion")) {
+    erosion->reject_unknown_keys({"failed", "plastic_strain", "time_step"});
+    settings.erode_failed = erosion->optional_bool("failed").value_or(settings.erode_failed);
+    settings.erosion_plastic_strain =
+        erosion->optional_number("plastic_strain", Range::above(0)).value_or(settings.erosion_plastic_strain);
+    settings.erosion_time_step =
+        erosion->optional_number("time_step", Range::at_least(0)).value_or(settings.erosion_time_step);
   }
   return settings;
 }

@@ -312,6 +312,18 @@ TEST(DeckParse, FemElementAndCflDefaults) {
                    0.67);
   const Files files = {{"runs/minimal.toml", std::string(kMinimalDeck) + "[fem]\nelement = \"bbar\"\n"}};
   EXPECT_EQ(parse_deck("runs/minimal.toml", memory_reader(files)).fem.element, ElementKind::BBar);
+  const Files erosion = {{"runs/minimal.toml", std::string(kMinimalDeck) +
+                                                   "[fem]\nerosion = { failed = false, plastic_strain = 1.5, "
+                                                   "time_step = 1e-9 }\n"}};
+  const FemSettings fem = parse_deck("runs/minimal.toml", memory_reader(erosion)).fem;
+  EXPECT_FALSE(fem.erode_failed);
+  EXPECT_DOUBLE_EQ(fem.erosion_plastic_strain, 1.5);
+  EXPECT_DOUBLE_EQ(fem.erosion_time_step, 1e-9);
+  const FemSettings defaults =
+      parse_deck("runs/minimal.toml", memory_reader({{"runs/minimal.toml", kMinimalDeck}})).fem;
+  EXPECT_TRUE(defaults.erode_failed);
+  EXPECT_EQ(defaults.erosion_plastic_strain, HUGE_VAL);
+  EXPECT_EQ(defaults.erosion_time_step, 0.0);
 }
 
 TEST(DeckParse, OutputDirFromDeckAsTyped) {

@@ -3,6 +3,7 @@
 // the parser fills and checks them, the solver layers read them. Every entry keeps the location of
 // the table it came from so later layers can still point the user at the deck.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -79,6 +80,11 @@ struct FemSettings {
   double hourglass_coefficient = 0.1;
   double bulk_linear = 0.06;
   double bulk_quadratic = 1.5;
+  // Element erosion (thesis 3.2.5; fem/erosion.hpp): when the material has failed, above a mean
+  // equivalent plastic strain, below a critical element time step (s, before the CFL factor).
+  bool erode_failed = true;
+  double erosion_plastic_strain = HUGE_VAL;
+  double erosion_time_step = 0.0;
 };
 
 // ---------------------------------------------------------------- materials
