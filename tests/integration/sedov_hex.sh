@@ -3,8 +3,9 @@
 # its files, read back with h5py (Debian's /usr/bin/python3):
 #   - Sedov-Taylor: the shock radius at the final time (the outer half-maximum of the shell-averaged
 #     density, a shell per element edge) within 5 % of r = xi0 (E t^2 / rho)^(1/5) with xi0 = 1.033
-#     for gamma = 1.4 (Sedov's alpha = 0.851; 1.15 is the constant of gamma = 5/3); the relative
-#     energy error of history.csv below 2 %; the hourglass energy is printed as a share of the
+#     for gamma = 1.4 (Sedov's alpha = 0.851; 1.15 is the constant of gamma = 5/3), growing as
+#     t^0.4 within 10 % (fitted over the outputs; 0.375 measured: the smeared early front leads);
+#     the relative energy error of history.csv below 2 %; the hourglass energy is printed as a share of the
 #     internal energy and must stay below 25 % (the one-element start of the LULESH set-up feeds
 #     the hourglass modes: about 18 % measured, see docs/deck.md);
 #   - /mesh of every output_*.h5 as OUTPUT.md lists it (names, dtypes, shapes), node and element ids
@@ -141,24 +142,31 @@ with h5py.File(sorted(glob.glob(os.path.join(mixed, "output_*.h5")))[-1], "r") a
     check("particles" in f and "mesh" in f, "the mixed run's output lacks /particles or /mesh")
 
 # Sedov-Taylor
-last = sorted(glob.glob(os.path.join(sedov, "output_*.h5")))[-1]
-with h5py.File(last, "r") as f:
-    t = f.attrs["time"]
-    x = f["mesh/node_position"][:]
-    c = f["mesh/connectivity"][:]
-    rho = f["mesh/element_density"][:]
-    h = np.cbrt(np.mean(f["mesh/element_mass"][:]) / 1.0)
-r = np.linalg.norm(x[c].mean(axis=1), axis=1)
-shell = (r / h).astype(int)
-profile = np.array([rho[shell == k].mean() if np.any(shell == k) else 1.0 for k in range(shell.max() + 1)])
-peak = int(np.argmax(profile))
-half = 0.5 * (1.0 + profile[peak])
-k = peak
-while k + 1 < len(profile) and profile[k + 1] > half:
-    k += 1
-# Linear interpolation between the shell centres around the half maximum.
-r_k, r_next = (k + 0.5) * h, (k + 1.5) * h
-front = r_k + (profile[k] - half) / (profile[k] - profile[k + 1]) * (r_next - r_k)
+def shock(path):
+    """Time, shock radius (outer half maximum of the shell-averaged density), peak density and its radius."""
+    with h5py.File(path, "r") as f:
+        t = f.attrs["time"]
+        x = f["mesh/node_position"][:]
+        c = f["mesh/connectivity"][:]
+        rho = f["mesh/element_density"][:]
+        h = np.cbrt(np.mean(f["mesh/element_mass"][:]) / 1.0)
+    r = np.linalg.norm(x[c].mean(axis=1), axis=1)
+    shell = (r / h).astype(int)
+    profile = np.array([rho[shell == k].mean() if np.any(shell == k) else 1.0 for k in range(shell.max() + 1)])
+    peak = int(np.argmax(profile))
+    half = 0.5 * (1.0 + profile[peak])
+    k = peak
+    while k + 1 < len(profile) and profile[k + 1] > half:
+        k += 1
+    # Linear interpolation between the shell centres around the half maximum.
+    front = (k + 0.5) * h + (profile[k] - half) / (profile[k] - profile[k + 1]) * h
+    return t, front, profile[peak], (peak + 0.5) * h
+
+outputs = sorted(glob.glob(os.path.join(sedov, "output_*.h5")))
+fronts = [shock(p) for p in outputs[1:]]
+t, front, peak_density, peak_radius = fronts[-1]
+# r ~ t^(2/5): the exponent fitted over the outputs after t = 0.
+exponent = np.polyfit(np.log([f[0] for f in fronts]), np.log([f[1] for f in fronts]), 1)[0]
 E, density, xi0 = 8 * 0.125, 1.0, 1.033
 analytic = xi0 * (E * t * t / density) ** 0.2
 error = front / analytic - 1
@@ -167,11 +175,12 @@ with open(os.path.join(sedov, "history.csv")) as f:
 final = rows[-1]
 energy_error = float(final["energy_error"])
 share = float(final["hourglass_energy"]) / float(final["internal_energy"])
-print(f"sedov: t = {t:.3f} s, shock at {front:.4f} m (density peak {profile[peak]:.2f} at {(peak + 0.5) * h:.4f} m), "
-      f"analytic {analytic:.4f} m: {100 * error:+.2f} %; energy error {100 * energy_error:+.3f} %; "
-      f"hourglass energy {100 * share:.1f} % of the internal energy; {final['step']} steps")
+print(f"sedov: t = {t:.3f} s, shock at {front:.4f} m (density peak {peak_density:.2f} at {peak_radius:.4f} m), "
+      f"analytic {analytic:.4f} m: {100 * error:+.2f} %; r ~ t^{exponent:.3f} (0.4); energy error "
+      f"{100 * energy_error:+.3f} %; hourglass energy {100 * share:.1f} % of the internal energy; {final['step']} steps")
 check(abs(error) < 0.05, f"shock radius {front:.4f} is {100 * error:+.2f} % off the analytic {analytic:.4f}")
 check(abs(energy_error) < 0.02, f"energy error {energy_error:.4f}")
+check(abs(exponent / 0.4 - 1) < 0.1, f"shock radius grows as t^{exponent:.3f}, not t^0.4")
 check(0 < share < 0.25, f"hourglass energy {100 * share:.1f} % of the internal energy")
 for m in failures:
     print("FAIL:", m)
