@@ -3,6 +3,7 @@
 // the parser fills and checks them, the solver layers read them. Every entry keeps the location of
 // the table it came from so later layers can still point the user at the deck.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -76,11 +77,19 @@ struct SphSettings {
 };
 
 enum class HourglassKind { Viscous, Stiffness };
+// one_point: uniform-strain hexahedron + hourglass control; bbar: 2x2x2 points, mean dilatation.
+enum class ElementKind { OnePoint, BBar };
 struct FemSettings {
+  ElementKind element = ElementKind::OnePoint;
   HourglassKind hourglass = HourglassKind::Viscous;
   double hourglass_coefficient = 0.1;
   double bulk_linear = 0.06;
   double bulk_quadratic = 1.5;
+  // Element erosion (thesis 3.2.5; fem/erosion.hpp): when the material has failed, above a mean
+  // equivalent plastic strain, below a critical element time step (s, before the CFL factor).
+  bool erode_failed = true;
+  double erosion_plastic_strain = HUGE_VAL;
+  double erosion_time_step = 0.0;
 };
 
 // ---------------------------------------------------------------- materials
@@ -292,7 +301,11 @@ struct Model {
   // store it, so a restart rebuilds the exact same model.
   std::vector<std::pair<std::string, std::string>> sources;
 
+  // The CFL factors of particles and of elements: [run] cfl for both when given, else DECK.md's
+  // defaults (0.3 SPH, 0.67 FEM: the element step 3.2.17 is already the exact stability limit of
+  // an element, the particle estimate is not).
   double effective_cfl() const { return run.cfl.value_or(0.3); }
+  double fem_cfl() const { return run.cfl.value_or(0.67); }
 };
 
 }  // namespace hvi::deck
