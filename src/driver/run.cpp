@@ -295,6 +295,11 @@ void run(const RunOptions& options, MPI_Comm comm) {
                             options.restart ? sim.clock().step : -1);
 
   log_info("hvi " + std::string(HVI_VERSION) + ": " + (model.title.empty() ? options.deck : model.title));
+  const bool has_fem = std::any_of(model.bodies.begin(), model.bodies.end(),
+                                   [](const deck::Body& b) { return b.method == deck::Method::Fem; });
+  if (has_fem && model.bodies.size() > 1)
+    log_info("note: FE bodies do not yet contact other bodies (only [[wall]]s): they pass through each other "
+             "and through particles");
   const std::string mesh = sim.fem() ? ", " + std::to_string(sim.fem()->global_elements()) + " elements and " +
                                            std::to_string(sim.fem()->global_nodes()) + " nodes"
                                      : std::string();

@@ -128,7 +128,9 @@ void expect_restart_equivalence(const std::string& name, const std::string& deck
     ASSERT_EQ(a.size(), b.size());
     for (const int column : {3, 4, 6, 13})
       EXPECT_NEAR(a[column], b[column], 1e-9 * std::abs(a[column]) + 1e-300) << "history column " << column;
-    if (hourglass) EXPECT_GT(a[13], 0.0) << "the run should have done hourglass work";
+    if (hourglass) {
+      EXPECT_GT(a[13], 0.0) << "the run should have done hourglass work";
+    }
   }
   MPI_Barrier(MPI_COMM_WORLD);
 }

@@ -51,7 +51,7 @@ struct BlockRates {
   std::size_t size() const { return block.size(); }
 
   hvi::sph::KinematicsInput kinematics() const {
-    return {block.position, velocity, block.mass, block.smoothing_length, block.density, size(), &list};
+    return {block.position, velocity, block.mass, block.smoothing_length, block.density, size(), &list, {}};
   }
   void velocity_gradient(PairForm form) {
     hvi::sph::calc_velocity_gradient_for_particles(KernelKind::CubicSpline, form, kinematics(), {L, B, scratch});
