@@ -2,23 +2,14 @@
 // that name line, column and key.
 #include <gtest/gtest.h>
 
-#include <map>
 #include <string>
 
 #include "hvi/core/error.hpp"
+#include "deck_test_support.hpp"
 #include "hvi/deck/parser.hpp"
 
 namespace hvi::deck {
 namespace {
-
-// The deck from memory, include files from the source tree's decks/.
-FileReader memory_reader(const std::map<std::string, std::string>& files) {
-  return [files, disk = local_file_reader()](const std::string& path) -> std::optional<std::string> {
-    const auto it = files.find(path);
-    if (it == files.end()) return disk(path);
-    return it->second;
-  };
-}
 
 // Two steel bodies (lines 11-21) and a Comp B charge (lines 23-33); the analysis sections start
 // at line 35.
@@ -61,7 +52,7 @@ shape = { kind = "box", min = [0.02, 0, 0], max = [0.03, 0.01, 0.01] }
 Model parse(const std::string& analysis) {
   ParseOptions options;
   options.include_dirs = default_include_dirs();
-  return parse_deck("deck.toml", memory_reader({{"deck.toml", kBodies + analysis}}), options);
+  return parse_deck("deck.toml", memory_then_disk_reader({{"deck.toml", kBodies + analysis}}), options);
 }
 
 void expect_error(const std::string& analysis, int line, int column, const std::string& key,

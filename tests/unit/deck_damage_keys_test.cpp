@@ -6,19 +6,10 @@
 #include <vector>
 
 #include "hvi/deck/parser.hpp"
+#include "deck_test_support.hpp"
 
 namespace hvi::deck {
 namespace {
-
-using Files = std::map<std::string, std::string>;
-
-FileReader memory_reader(const Files& files) {
-  return [files](const std::string& path) -> std::optional<std::string> {
-    const auto found = files.find(path);
-    if (found == files.end()) return std::nullopt;
-    return found->second;
-  };
-}
 
 // A material file whose [damage] table starts on line 12; its keys follow on lines 13, 14, ...
 const char* const kSteel =

@@ -5,19 +5,10 @@
 #include <map>
 
 #include "hvi/deck/parser.hpp"
+#include "deck_test_support.hpp"
 
 namespace hvi::deck {
 namespace {
-
-using Files = std::map<std::string, std::string>;
-
-FileReader memory_reader(const Files& files) {
-  return [files](const std::string& path) -> std::optional<std::string> {
-    const auto found = files.find(path);
-    if (found == files.end()) return std::nullopt;
-    return found->second;
-  };
-}
 
 // The text of a raw string literal written from its second line on, so that the line numbers in
 // these tests are the ones shown in the literal.

@@ -6,19 +6,10 @@
 #include <map>
 
 #include "hvi/deck/parser.hpp"
+#include "deck_test_support.hpp"
 
 namespace hvi::deck {
 namespace {
-
-using Files = std::map<std::string, std::string>;
-
-FileReader memory_reader(const Files& files) {
-  return [files](const std::string& path) -> std::optional<std::string> {
-    const auto found = files.find(path);
-    if (found == files.end()) return std::nullopt;
-    return found->second;
-  };
-}
 
 // A valid deck with a Comp B charge (thesis 4.1.3); the tests change one line of it (line numbers
 // as in this literal, from its second line on).

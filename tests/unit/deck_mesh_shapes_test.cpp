@@ -6,19 +6,10 @@
 
 #include "hvi/deck/parser.hpp"
 #include "hvi/geometry/hex_mesh_generators.hpp"
+#include "deck_test_support.hpp"
 
 namespace hvi::deck {
 namespace {
-
-using Files = std::map<std::string, std::string>;
-
-FileReader memory_reader(const Files& files) {
-  return [files](const std::string& path) -> std::optional<std::string> {
-    const auto found = files.find(path);
-    if (found == files.end()) return std::nullopt;
-    return found->second;
-  };
-}
 
 // A deck whose line 15 is `shape` and line 14 `spacing`.
 std::string deck_with_shape(const std::string& shape, const std::string& spacing = "1e-3") {
