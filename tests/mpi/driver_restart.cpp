@@ -6,15 +6,11 @@
 // ranks: 1 2
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
 
-#include "hvi/driver/run.hpp"
 #include "test_support.hpp"
 
 namespace {
-
-namespace fs = std::filesystem;
 
 constexpr const char* kDeck = R"(
 [run]
@@ -45,31 +41,6 @@ fix = ["x", "y"]
 
 constexpr int kHalf = 40;
 
-std::string last_output(const std::string& dir) {
-  std::string last;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("output_", 0) == 0 && entry.path().extension() == ".h5" && name > last) last = name;
-  }
-  return dir + "/" + last;
-}
-
-std::string checkpoint_at(const std::string& dir, int step) {
-  char name[48];
-  std::snprintf(name, sizeof name, "checkpoint_%09d.h5", step);
-  return dir + "/" + name;
-}
-
-void run(MPI_Comm comm, const std::string& deck, const std::string& out, int max_steps,
-         const std::string& restart = "") {
-  hvi::driver::RunOptions options;
-  options.deck = deck;
-  options.out_dir = out;
-  options.max_steps = max_steps;
-  if (!restart.empty()) options.restart = restart;
-  hvi::driver::run(options, comm);
-}
-
 void expect_same(const std::string& a, const std::string& b) {
   const auto x = hvi::test::read_output(a), y = hvi::test::read_output(b);
   ASSERT_EQ(x.id, y.id);
@@ -86,23 +57,23 @@ TEST(DriverRestart, RestartedRunsMatchUninterruptedOne) {
   const std::string deck = dir + "/bar.toml";
   hvi::test::write_text_file(deck, kDeck);
 
-  run(MPI_COMM_WORLD, deck, dir + "/straight", 2 * kHalf);
-  run(MPI_COMM_WORLD, deck, dir + "/split", kHalf);
-  run(MPI_COMM_WORLD, deck, dir + "/split", 2 * kHalf, checkpoint_at(dir + "/split", kHalf));
+  hvi::test::run_deck(MPI_COMM_WORLD, deck, dir + "/straight", 2 * kHalf);
+  hvi::test::run_deck(MPI_COMM_WORLD, deck, dir + "/split", kHalf);
+  hvi::test::run_deck(MPI_COMM_WORLD, deck, dir + "/split", 2 * kHalf, hvi::test::checkpoint_at(dir + "/split", kHalf));
   if (hvi::test::comm_rank() == 0) {
     // Restart on another rank count: rank 0 alone continues what all ranks started, and the other
     // way round below.
-    run(MPI_COMM_SELF, deck, dir + "/self_half", kHalf);
-    run(MPI_COMM_SELF, deck, dir + "/other_count", 2 * kHalf, checkpoint_at(dir + "/split", kHalf));
+    hvi::test::run_deck(MPI_COMM_SELF, deck, dir + "/self_half", kHalf);
+    hvi::test::run_deck(MPI_COMM_SELF, deck, dir + "/other_count", 2 * kHalf, hvi::test::checkpoint_at(dir + "/split", kHalf));
   }
   MPI_Barrier(MPI_COMM_WORLD);
-  run(MPI_COMM_WORLD, deck, dir + "/self_half", 2 * kHalf, checkpoint_at(dir + "/self_half", kHalf));
+  hvi::test::run_deck(MPI_COMM_WORLD, deck, dir + "/self_half", 2 * kHalf, hvi::test::checkpoint_at(dir + "/self_half", kHalf));
 
   if (hvi::test::comm_rank() == 0) {
-    const std::string reference = last_output(dir + "/straight");
-    expect_same(last_output(dir + "/split"), reference);
-    expect_same(last_output(dir + "/other_count"), reference);
-    expect_same(last_output(dir + "/self_half"), reference);
+    const std::string reference = hvi::test::last_output(dir + "/straight");
+    expect_same(hvi::test::last_output(dir + "/split"), reference);
+    expect_same(hvi::test::last_output(dir + "/other_count"), reference);
+    expect_same(hvi::test::last_output(dir + "/self_half"), reference);
     // The restarted run continued the history: one row per step 0..2N, none twice.
     std::ifstream history(dir + "/split/history.csv");
     std::string line;

@@ -6,16 +6,12 @@
 // ranks: 1 2
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "hvi/driver/run.hpp"
 #include "test_support.hpp"
 
 namespace {
-
-namespace fs = std::filesystem;
 
 constexpr const char* kDeck = R"(
 [run]
@@ -46,31 +42,6 @@ fix = ["z"]
 )";
 
 constexpr int kHalf = 30;
-
-std::string last_output(const std::string& dir) {
-  std::string last;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("output_", 0) == 0 && entry.path().extension() == ".h5" && name > last) last = name;
-  }
-  return dir + "/" + last;
-}
-
-std::string checkpoint_at(const std::string& dir, int step) {
-  char name[48];
-  std::snprintf(name, sizeof name, "checkpoint_%09d.h5", step);
-  return dir + "/" + name;
-}
-
-void run(MPI_Comm comm, const std::string& deck, const std::string& out, int max_steps,
-         const std::string& restart = "") {
-  hvi::driver::RunOptions options;
-  options.deck = deck;
-  options.out_dir = out;
-  options.max_steps = max_steps;
-  if (!restart.empty()) options.restart = restart;
-  hvi::driver::run(options, comm);
-}
 
 void expect_same(const std::string& a, const std::string& b) {
   const auto x = hvi::test::read_mesh_output(a), y = hvi::test::read_mesh_output(b);
@@ -106,21 +77,21 @@ void expect_restart_equivalence(const std::string& name, const std::string& deck
   const std::string deck = dir + "/bar.toml";
   hvi::test::write_text_file(deck, deck_text);
 
-  run(MPI_COMM_WORLD, deck, dir + "/straight", 2 * kHalf);
-  run(MPI_COMM_WORLD, deck, dir + "/split", kHalf);
-  run(MPI_COMM_WORLD, deck, dir + "/split", 2 * kHalf, checkpoint_at(dir + "/split", kHalf));
+  hvi::test::run_deck(MPI_COMM_WORLD, deck, dir + "/straight", 2 * kHalf);
+  hvi::test::run_deck(MPI_COMM_WORLD, deck, dir + "/split", kHalf);
+  hvi::test::run_deck(MPI_COMM_WORLD, deck, dir + "/split", 2 * kHalf, hvi::test::checkpoint_at(dir + "/split", kHalf));
   if (hvi::test::comm_rank() == 0) {
-    run(MPI_COMM_SELF, deck, dir + "/self_half", kHalf);
-    run(MPI_COMM_SELF, deck, dir + "/other_count", 2 * kHalf, checkpoint_at(dir + "/split", kHalf));
+    hvi::test::run_deck(MPI_COMM_SELF, deck, dir + "/self_half", kHalf);
+    hvi::test::run_deck(MPI_COMM_SELF, deck, dir + "/other_count", 2 * kHalf, hvi::test::checkpoint_at(dir + "/split", kHalf));
   }
   MPI_Barrier(MPI_COMM_WORLD);
-  run(MPI_COMM_WORLD, deck, dir + "/self_half", 2 * kHalf, checkpoint_at(dir + "/self_half", kHalf));
+  hvi::test::run_deck(MPI_COMM_WORLD, deck, dir + "/self_half", 2 * kHalf, hvi::test::checkpoint_at(dir + "/self_half", kHalf));
 
   if (hvi::test::comm_rank() == 0) {
-    const std::string reference = last_output(dir + "/straight");
-    expect_same(last_output(dir + "/split"), reference);
-    expect_same(last_output(dir + "/other_count"), reference);
-    expect_same(last_output(dir + "/self_half"), reference);
+    const std::string reference = hvi::test::last_output(dir + "/straight");
+    expect_same(hvi::test::last_output(dir + "/split"), reference);
+    expect_same(hvi::test::last_output(dir + "/other_count"), reference);
+    expect_same(hvi::test::last_output(dir + "/self_half"), reference);
     // Energies (kinetic, internal, total, hourglass) at the end agree too: the hourglass energy is
     // carried in the checkpoint.
     const auto a = parse_row(last_history_row(dir + "/straight"));

@@ -1,7 +1,10 @@
 #include "test_support.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+
+#include "hvi/driver/run.hpp"
 
 namespace hvi::test {
 
@@ -33,6 +36,30 @@ void write_text_file(const std::string& path, const std::string& text, MPI_Comm 
     out << text;
   }
   MPI_Barrier(comm);
+}
+
+void run_deck(MPI_Comm comm, const std::string& deck, const std::string& out, int max_steps, const std::string& restart) {
+  driver::RunOptions options;
+  options.deck = deck;
+  options.out_dir = out;
+  options.max_steps = max_steps;
+  if (!restart.empty()) options.restart = restart;
+  driver::run(options, comm);
+}
+
+std::string last_output(const std::string& dir) {
+  std::string last;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("output_", 0) == 0 && entry.path().extension() == ".h5" && name > last) last = name;
+  }
+  return dir + "/" + last;
+}
+
+std::string checkpoint_at(const std::string& dir, int step) {
+  char name[48];
+  std::snprintf(name, sizeof name, "checkpoint_%09d.h5", step);
+  return dir + "/" + name;
 }
 
 }  // namespace hvi::test

@@ -12,6 +12,13 @@ int comm_size(MPI_Comm comm = MPI_COMM_WORLD);
 // A fresh, empty directory under the test binary's folder (same name on every rank; rank 0 creates).
 std::string scratch_dir(const std::string& name, MPI_Comm comm = MPI_COMM_WORLD);
 
+// hvi run DECK --out OUT --max-steps MAX_STEPS [--restart RESTART] on `comm`.
+void run_deck(MPI_Comm comm, const std::string& deck, const std::string& out, int max_steps,
+              const std::string& restart = "");
+// The newest output_*.h5 of a run folder, and the checkpoint a run wrote at `step`.
+std::string last_output(const std::string& dir);
+std::string checkpoint_at(const std::string& dir, int step);
+
 // Writes `text` to `path` on rank 0 and waits for it on every rank.
 void write_text_file(const std::string& path, const std::string& text, MPI_Comm comm = MPI_COMM_WORLD);
 
