@@ -52,7 +52,7 @@ std::size_t FieldTable::packed_row_bytes(unsigned mask) const {
   return bytes;
 }
 
-void FieldTable::pack_rows(std::span<const std::int32_t> rows, unsigned mask, std::vector<std::byte>& out) const {
+void FieldTable::pack_rows(std::span<const std::int32_t> rows, unsigned mask, ByteBuffer& out) const {
   const std::size_t record = packed_row_bytes(mask);
   const std::size_t start = out.size();
   out.resize(start + rows.size() * record);

@@ -36,7 +36,7 @@ Delivery deliver_rows(const FieldTable& table, std::span<const SendEntry> entrie
   std::vector<std::int32_t> rows(entries.size());
   std::vector<int> next = send_at;
   for (const SendEntry& e : entries) rows[next[e.rank]++] = e.row;
-  std::vector<std::byte> send_records;
+  ByteBuffer send_records;
   table.pack_rows(rows, mask, send_records);
   const std::size_t record = table.packed_row_bytes(mask);
 

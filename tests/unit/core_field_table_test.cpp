@@ -73,7 +73,7 @@ TEST(CoreFieldTable, PackUnpackRoundTripOfPersistentColumns) {
   const FieldTable before = target;
 
   const std::vector<std::int32_t> rows = {4, 1, 5};
-  std::vector<std::byte> buffer(3, std::byte{0x5a});  // pack_rows appends after what is there
+  hvi::ByteBuffer buffer(3, std::byte{0x5a});  // pack_rows appends after what is there
   source.pack_rows(rows, hvi::kPersistent, buffer);
   ASSERT_EQ(buffer.size(), 3 + rows.size() * source.packed_row_bytes(hvi::kPersistent));
   for (int i = 0; i < 3; ++i) EXPECT_EQ(buffer[i], std::byte{0x5a});
@@ -97,7 +97,7 @@ TEST(CoreFieldTable, PackUnpackRoundTripOfAllColumns) {
   source.resize(4);
   fill(source, c, 3);
   target.resize(4);
-  std::vector<std::byte> buffer;
+  hvi::ByteBuffer buffer;
   const std::vector<std::int32_t> rows = {3, 2, 1, 0};
   source.pack_rows(rows, 0, buffer);
   EXPECT_EQ(buffer.size(), 4 * source.packed_row_bytes(0));

@@ -4,9 +4,11 @@
 // what they mean; physics code fetches typed spans once per phase.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace hvi {
@@ -33,6 +35,28 @@ struct ColumnInfo {
   unsigned flags;
   std::size_t row_bytes() const { return field_type_size(type) * static_cast<std::size_t>(components); }
 };
+
+// Bytes that are written before they are read (packed rows, receive buffers): resize() leaves them
+// uninitialised, which for the hundreds of MB a migration packs saves zeroing fresh pages.
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() = default;
+  template <class U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+using ByteBuffer = std::vector<std::byte, DefaultInitAllocator<std::byte>>;
 
 class FieldTable {
  public:
@@ -62,7 +86,7 @@ class FieldTable {
   // Bytes of one row over the columns whose flags contain `mask` (all columns for mask 0).
   std::size_t packed_row_bytes(unsigned mask) const;
   // Appends rows[i] of the selected columns to `out`, one packed record per entry.
-  void pack_rows(std::span<const std::int32_t> rows, unsigned mask, std::vector<std::byte>& out) const;
+  void pack_rows(std::span<const std::int32_t> rows, unsigned mask, ByteBuffer& out) const;
   // Overwrites rows [first, first + count) of the selected columns from packed records.
   void unpack_rows(std::size_t first, std::size_t count, unsigned mask, const std::byte* records);
   // Reorders rows [0, new_to_old.size()): new row i takes old row new_to_old[i]; rows beyond are dropped.

@@ -18,7 +18,7 @@ struct SendEntry {
 };
 
 struct Delivery {
-  std::vector<std::byte> records;          // packed rows as received, in (source rank, source row) order
+  ByteBuffer records;                      // packed rows as received, in (source rank, source row) order
   std::vector<std::int32_t> source_rank;   // per received row
   std::vector<std::int32_t> source_row;    // per received row: its row on the source rank
   std::size_t count() const { return source_rank.size(); }
