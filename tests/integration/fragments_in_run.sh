@@ -147,6 +147,13 @@ for ranks in (1, 2):
             check(abs(r["mass"] - m[frag == k].sum()) <= 1e-12 * bar_mass, f"{h5}: fragment {k} mass differs from the field")
         masses = [r["mass"] for r in rows]
         check(masses == sorted(masses, reverse=True), f"{h5}: table not largest first")
+    if ranks == 1:
+        # hvi fragments --bodies 0 counts the bar's dust only: the witness is in no total.
+        import re
+        for log in ("after_run_1.log", "after_run_2.log"):
+            m = re.search(r"dust:\s+(\d+) particles", open(log).read())
+            check(m is not None and int(m.group(1)) == int(dust.sum()),
+                  f"{log}: dust {m.group(1) if m else None} != {int(dust.sum())} bar particles of fragment 0")
     last = table(f"{out}/fragments_000002.csv")
     check(len(last) == 2, f"{out}: the torn bar should end in 2 fragments, found {len(last)}")
     if len(last) == 2:
