@@ -48,7 +48,8 @@ CheckpointSettings parse_checkpoint(const TableReader& checkpoint) {
 }
 
 const std::vector<Option<ElementKind>> kElementKinds = {{"one_point", ElementKind::OnePoint},
-                                                        {"bbar", ElementKind::BBar}};
+                                                        {"bbar", ElementKind::BBar},
+                                                        {"assumed_strain", ElementKind::AssumedStrain}};
 const std::vector<Option<HourglassKind>> kHourglassKinds = {{"viscous", HourglassKind::Viscous},
                                                             {"stiffness", HourglassKind::Stiffness}};
 

@@ -35,10 +35,15 @@ std::string describe_erosion(const ErodedElements& eroded) {
 std::vector<std::string> closing_report(const deck::Model& model, const Totals& totals) {
   std::vector<std::string> lines;
   if (totals.eroded_elements.total > 0) lines.push_back(describe_erosion(totals.eroded_elements));
-  std::vector<std::size_t> fem_bodies;  // with one-point elements
-  for (std::size_t b = 0; b < model.bodies.size(); ++b)
-    if (model.bodies[b].method == deck::Method::Fem && model.fem_of(model.bodies[b]).element == deck::ElementKind::OnePoint)
-      fem_bodies.push_back(b);  // B-bar elements have no hourglass control
+  std::vector<std::size_t> fem_bodies;  // with hourglass control
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    if (model.bodies[b].method != deck::Method::Fem) continue;
+    const deck::FemSettings fem = model.fem_of(model.bodies[b]);
+    // B-bar elements have no hourglass control; assumed-strain elements only their optional spring.
+    const bool controlled = fem.element == deck::ElementKind::OnePoint ||
+                            (fem.element == deck::ElementKind::AssumedStrain && fem.hourglass_coefficient > 0.0);
+    if (controlled) fem_bodies.push_back(b);
+  }
   if (fem_bodies.empty()) return lines;
 
   // A share needs an internal energy to be a share of; a body that has none (rigid motion, or
@@ -64,7 +69,7 @@ std::vector<std::string> closing_report(const deck::Model& model, const Totals& 
     lines.push_back("warning: the hourglass energy of body " + model.bodies[b].name + " is " +
                     percent(hourglass / internal) + " of its internal energy, above the " +
                     percent(kHourglassWarningShare) +
-                    " usually accepted for one-point elements: the hourglass control holds deformation its "
+                    " usually accepted: the hourglass control holds deformation its "
                     "elements do not resolve (a finer mesh there, docs/deck.md [fem])");
   }
   return lines;

@@ -29,13 +29,13 @@ std::vector<deck::FemSettings> settings_per_body(const deck::Model& model) {
   return settings;
 }
 
-// The element set stores 8 material points per element when any FE body has B-bar elements (its
-// one-point elements then keep theirs in all 8, element_forces.hpp).
+// The element set stores 8 material points per element when any FE body has B-bar or assumed-strain
+// elements (its one-point elements then keep theirs in all 8, element_forces.hpp).
 fem::ElementFormulation formulation_of(const deck::Model& model) {
-  const bool bbar = std::any_of(model.bodies.begin(), model.bodies.end(), [&](const deck::Body& body) {
-    return body.method == deck::Method::Fem && model.element_of(body) == deck::ElementKind::BBar;
+  const bool eight = std::any_of(model.bodies.begin(), model.bodies.end(), [&](const deck::Body& body) {
+    return body.method == deck::Method::Fem && model.element_of(body) != deck::ElementKind::OnePoint;
   });
-  return bbar ? fem::ElementFormulation::BBar : fem::ElementFormulation::OnePoint;
+  return eight ? fem::ElementFormulation::EightPoint : fem::ElementFormulation::OnePoint;
 }
 
 // The sum of every rank's (id, value) terms, added in id order: the same bits on any partition

@@ -50,6 +50,23 @@ struct Deposit {
   }
 };
 
+// The kernel of an element with these settings (ElementForceInput::body_settings).
+deck::ElementKind kernel_of(bool eight_points, const ElementForceInput& in, const deck::FemSettings& settings) {
+  if (!eight_points) return deck::ElementKind::OnePoint;
+  if (in.body_settings.empty() && settings.element == deck::ElementKind::OnePoint) return deck::ElementKind::BBar;
+  return settings.element;
+}
+
+ElementOutcome calc_element(deck::ElementKind kind, const ElementStep& step, const ElementArrays& arrays,
+                            std::size_t e) {
+  switch (kind) {
+    case deck::ElementKind::BBar: return calc_bbar_hex(step, arrays, e);
+    case deck::ElementKind::AssumedStrain: return calc_assumed_strain_hex(step, arrays, e);
+    case deck::ElementKind::OnePoint: break;
+  }
+  return calc_one_point_hex(step, arrays, e);
+}
+
 }  // namespace
 
 ElementForceResult calc_forces_for_elements(const ElementForceInput& in, ElementSet& elements,
@@ -62,7 +79,7 @@ ElementForceResult calc_forces_for_elements(const ElementForceInput& in, Element
   std::uint8_t* eroded = elements.u8(elements.col.eroded).data();
   const double* X = in.node_position.data();
   const double* V = in.node_velocity.data();
-  const bool bbar = elements.formulation() == ElementFormulation::BBar;
+  const bool eight_points = elements.formulation() == ElementFormulation::EightPoint;
   const double half_dt = 0.5 * in.dt;
   const Deposit deposit{conn, in.corner_slot.empty() ? nullptr : in.corner_slot.data(), node_force.data(),
                         in.interface_force.data()};
@@ -93,8 +110,7 @@ ElementForceResult calc_forces_for_elements(const ElementForceInput& in, Element
     }
     const deck::FemSettings& settings = in.body_settings.empty() ? in.settings : in.body_settings[body[e]];
     const ElementStep step{x, x_mid, v, in.dt, in.time, in.materials[material[e]], settings};
-    const bool bbar_element = bbar && (in.body_settings.empty() || settings.element == deck::ElementKind::BBar);
-    const ElementOutcome out = bbar_element ? calc_bbar_hex(step, arrays, e) : calc_one_point_hex(step, arrays, e);
+    const ElementOutcome out = calc_element(kernel_of(eight_points, in, settings), step, arrays, e);
     if (const std::uint8_t reasons = erosion_reasons(out, in.erosion)) {
       eroded[e] = reasons;
       ++result.newly_eroded;

@@ -1,6 +1,6 @@
 #pragma once
-// The per-element kernels behind calc_forces_for_elements (element_forces.hpp): one-point and B-bar
-// hexahedra, each a pure function of one element's nodes and state rows.
+// The per-element kernels behind calc_forces_for_elements (element_forces.hpp): one-point, B-bar and
+// assumed-strain hexahedra, each a pure function of one element's nodes and state rows.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -51,7 +51,20 @@ struct ElementOutcome {
 double advance_material_point(const ElementArrays& a, std::size_t k, const ElementStep& step, const double* L,
                               double new_density, double q_mid, double length, double lighting_time);
 
+// Adds the Flanagan-Belytschko hourglass forces of step.settings (viscous or stiffness form) on the
+// configuration (step.x, B, volume) to force; `stored` holds the element's 12 generalised forces Q,
+// previous_stiffness the stiffness scale of its last step, L the step's velocity gradient (spin).
+// Returns the work done on the control over the step (one_point_hex.cpp).
+double add_hourglass_control(const ElementStep& step, const HexVectors& B, double volume, double density,
+                             double sound_speed, double previous_stiffness, const double* L, double* stored,
+                             HexVectors& force);
+
+// a_s of the element's last step (stiffness form; 0 otherwise), from the volume and sound speed it
+// kept: read before the kernel overwrites them.
+double last_stiffness_scale(const deck::FemSettings& fem, const ElementArrays& a, std::size_t e);
+
 ElementOutcome calc_one_point_hex(const ElementStep& step, const ElementArrays& a, std::size_t e);
 ElementOutcome calc_bbar_hex(const ElementStep& step, const ElementArrays& a, std::size_t e);
+ElementOutcome calc_assumed_strain_hex(const ElementStep& step, const ElementArrays& a, std::size_t e);
 
 }  // namespace hvi::fem

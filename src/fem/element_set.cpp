@@ -5,7 +5,7 @@
 namespace hvi::fem {
 
 int points_per_element(ElementFormulation formulation) {
-  return formulation == ElementFormulation::BBar ? 8 : 1;
+  return formulation == ElementFormulation::EightPoint ? 8 : 1;
 }
 
 ElementSet::ElementSet(ElementFormulation formulation) : formulation_(formulation) {

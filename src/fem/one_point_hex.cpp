@@ -9,9 +9,7 @@
 
 namespace hvi::fem {
 
-namespace {
-
-// Adds the hourglass forces for velocities v on configuration (x, B, V); returns the work done on the
+// The hourglass forces for velocities v on configuration (x, B, V) and the work done on the
 // hourglass control over the step. Both forms keep their last generalised forces Q (`stored`): the
 // work is the trapezoid (Q^{n-1} + Q^n)/2 . g dt, which is what the leapfrog's kinetic energy loses
 // to forces applied at t^{n-1} and t^n (second order; Q^n . g dt alone would be first order for the
@@ -46,7 +44,10 @@ double add_hourglass_control(const ElementStep& step, const HexVectors& B, doubl
   return work * step.dt;
 }
 
-}  // namespace
+double last_stiffness_scale(const deck::FemSettings& fem, const ElementArrays& a, std::size_t e) {
+  if (fem.hourglass != deck::HourglassKind::Stiffness) return 0.0;
+  return stiffness_hourglass_scale(fem.hourglass_coefficient, a.mass[e] / a.volume[e], a.sound_speed[e], a.volume[e]);
+}
 
 ElementOutcome calc_one_point_hex(const ElementStep& step, const ElementArrays& a, std::size_t e) {
   ElementOutcome out;
@@ -81,12 +82,7 @@ ElementOutcome calc_one_point_hex(const ElementStep& step, const ElementArrays& 
   const double sigma[6] = {s[0] - p, s[1] - p, s[2] - p, s[3], s[4], s[5]};
   for (int I = 0; I < 8; ++I) out.force.x[I] = out.force.y[I] = out.force.z[I] = 0.0;
   add_stress_forces(B, sigma, 1.0, out.force);
-  // a_s of the last step, from the volume and sound speed the element kept (overwritten below).
-  const double previous_stiffness =
-      fem.hourglass == deck::HourglassKind::Stiffness
-          ? stiffness_hourglass_scale(fem.hourglass_coefficient, a.mass[e] / a.volume[e], a.sound_speed[e], a.volume[e])
-          : 0.0;
-  out.hourglass_work = add_hourglass_control(step, B, volume, density, c, previous_stiffness, L,
+  out.hourglass_work = add_hourglass_control(step, B, volume, density, c, last_stiffness_scale(fem, a, e), L,
                                              a.hourglass_stress + 12 * e, out.force);
 
   out.time_step = element_time_step(fem.bulk_linear, fem.bulk_quadratic, c, length, trace);

@@ -4,7 +4,8 @@
 // live deformation; only calc_forces_for_elements is timed. Cases:
 //   sedov      ideal gas (gamma 1.4, strength none), energy in the corner element, symmetry planes
 //   steel      elastic-plastic steel (linear hardening) at 300 m/s against a fixed plane, viscous
-//              hourglass control (then the stiffness form, then the B-bar element)
+//              hourglass control (then the stiffness form, the B-bar element, and the assumed-strain
+//              element with a stiffness spring of 0.02)
 // Usage: build/tests/bench/hex_element_bench [steps] [n] [case]   (defaults 100, 30, all cases)
 // Prints element-cycles per second per core (LULESH's zone-cycles/s measure) for each case.
 #include <algorithm>
@@ -25,6 +26,7 @@ struct Case {
   hvi::fem::ElementFormulation formulation;
   hvi::deck::HourglassKind hourglass;
   double speed;  // initial velocity -z (m/s); 0 for the Sedov case
+  hvi::deck::ElementKind element = hvi::deck::ElementKind::OnePoint;  // of an EightPoint set: B-bar
 };
 
 // Runs `steps` leapfrog steps; returns the seconds spent in the element pass, the mean dt and the
@@ -54,8 +56,10 @@ double run(const Case& c, int steps, int n, double* mean_dt, double* plastic_sha
   in.node_position = mesh.position;
   in.node_velocity = v;
   in.materials = materials;
+  in.settings.element = c.element;
   in.settings.hourglass = c.hourglass;
   in.settings.hourglass_coefficient = c.hourglass == hvi::deck::HourglassKind::Viscous ? 0.1 : 0.05;
+  if (c.element == hvi::deck::ElementKind::AssumedStrain) in.settings.hourglass_coefficient = 0.02;
   in.first = 0;
   in.last = el.n_owned;
   double seconds = 0.0, dt_sum = 0.0, dt = 0.0;
@@ -89,7 +93,7 @@ double run(const Case& c, int steps, int n, double* mean_dt, double* plastic_sha
 int main(int argc, char** argv) {
   const int steps = argc > 1 ? std::atoi(argv[1]) : 100;
   const int n = argc > 2 ? std::atoi(argv[2]) : 30;
-  const int only = argc > 3 ? std::atoi(argv[3]) : -1;  // 0-3: one case
+  const int only = argc > 3 ? std::atoi(argv[3]) : -1;  // 0-4: one case
   using hvi::deck::HourglassKind;
   using hvi::fem::ElementFormulation;
   const Case cases[] = {
@@ -99,10 +103,12 @@ int main(int argc, char** argv) {
        HourglassKind::Viscous, 300.0},
       {"plastic steel, one point, stiffness hourglass", hvi::test::plastic_steel(), ElementFormulation::OnePoint,
        HourglassKind::Stiffness, 300.0},
-      {"plastic steel, B-bar", hvi::test::plastic_steel(), ElementFormulation::BBar, HourglassKind::Viscous, 300.0},
+      {"plastic steel, B-bar", hvi::test::plastic_steel(), ElementFormulation::EightPoint, HourglassKind::Viscous, 300.0},
+      {"plastic steel, assumed strain, stiffness 0.02", hvi::test::plastic_steel(), ElementFormulation::EightPoint,
+       HourglassKind::Stiffness, 300.0, hvi::deck::ElementKind::AssumedStrain},
   };
   std::printf("hex_element_bench: %d^3 = %d elements, %d steps, 1 core\n", n, n * n * n, steps);
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 5; ++i) {
     if (only >= 0 && i != only) continue;
     const Case& c = cases[i];
     double mean_dt = 0.0, plastic = 0.0;

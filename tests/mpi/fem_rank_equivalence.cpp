@@ -5,8 +5,9 @@
 // and velocities matched by id are the same bit for bit. Nodal forces and masses are summed in
 // element id order and contact forces in slave order on any partition (parallel/corner_sum_plan.hpp,
 // FemDomain::set_contact_forces); with a scatter and a halo sum they agreed to 1e-10 only. With
-// one-point elements, with B-bar, with both, and with penalty contact between two FE bodies (a
-// cube driven into a block off-centre, with friction: reactions cross the partition).
+// one-point elements, with B-bar, with both, with assumed-strain elements, and with penalty contact
+// between two FE bodies (a cube driven into a block off-centre, with friction: reactions cross the
+// partition).
 // ranks: 2 3
 #include <gtest/gtest.h>
 
@@ -108,6 +109,15 @@ TEST(FemRankEquivalence, MixedElementsHundredStepsMatchOneRank) {
   const std::string bar = "name = \"bar\"\n";
   deck.replace(deck.find(bar), bar.size(), bar + "element = \"bbar\"\n");
   expect_rank_independent("fem_rank_equivalence_mixed", deck);
+}
+
+// The assumed-strain element on the bar (its material points resist the hourglass patterns, and the
+// stiffness spring of [fem] acts on top), the block one-point.
+TEST(FemRankEquivalence, AssumedStrainHundredStepsMatchOneRank) {
+  std::string deck = kDeck;
+  const std::string bar = "name = \"bar\"\n";
+  deck.replace(deck.find(bar), bar.size(), bar + "element = \"assumed_strain\"\n");
+  expect_rank_independent("fem_rank_equivalence_assumed_strain", deck);
 }
 
 // Penalty contact between FE bodies: a cube thrown off-centre onto a block, with friction. The

@@ -131,6 +131,14 @@ TEST(FemRestart, BBarRestartedRunsMatchUninterruptedOne) {
   expect_restart_equivalence("fem_restart_bbar", std::string(kDeck) + "[fem]\nelement = \"bbar\"\n", false);
 }
 
+// Assumed-strain elements with the stiffness spring on top: eight material points and the spring's
+// stored forces, which must both carry over for the hourglass energy to match.
+TEST(FemRestart, AssumedStrainRestartedRunsMatchUninterruptedOne) {
+  const std::string fem =
+      "[fem]\nelement = \"assumed_strain\"\nhourglass = { kind = \"stiffness\", coefficient = 0.02 }\n";
+  expect_restart_equivalence("fem_restart_assumed_strain", std::string(kDeck) + fem, true);
+}
+
 // Two elastic blocks 0.1 mm apart at 200 m/s, sliding at 100 m/s with friction 0.3: they touch after about 0.5 us and are pressed together
 // at step 30 (2.4 us), where the run is split; the collision ends within the 60 steps.
 constexpr const char* kBlocks = R"(

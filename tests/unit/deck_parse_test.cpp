@@ -303,6 +303,8 @@ TEST(DeckParse, FemElementAndCflDefaults) {
                    0.67);
   const Files files = {{"runs/minimal.toml", std::string(kMinimalDeck) + "[fem]\nelement = \"bbar\"\n"}};
   EXPECT_EQ(parse_deck("runs/minimal.toml", memory_reader(files)).fem.element, ElementKind::BBar);
+  const Files assumed = {{"runs/minimal.toml", std::string(kMinimalDeck) + "[fem]\nelement = \"assumed_strain\"\n"}};
+  EXPECT_EQ(parse_deck("runs/minimal.toml", memory_reader(assumed)).fem.element, ElementKind::AssumedStrain);
   const Files erosion = {{"runs/minimal.toml", std::string(kMinimalDeck) +
                                                    "[fem]\nerosion = { failed = false, plastic_strain = 1.5, "
                                                    "time_step = 1e-9 }\n"}};

@@ -1,5 +1,6 @@
 // The lines run.log ends with (driver/closing_report.hpp): erosion by reason, and the hourglass
-// energy as a share of the internal energy, per one-point FE body, with a warning above 10 %.
+// energy as a share of the internal energy, per FE body with hourglass control, with a warning above
+// 10 %.
 #include <gtest/gtest.h>
 
 #include "hvi/driver/closing_report.hpp"
@@ -47,6 +48,20 @@ TEST(ClosingReport, LeavesOutBBarBodiesAndSaysNothingWithoutOnePointElements) {
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(lines[0], "hourglass energy 838.1 J, 9.0 % of the internal energy (sphere 6.5 %)");
   c.model.bodies[0].element = hvi::deck::ElementKind::BBar;
+  EXPECT_TRUE(closing_report(c.model, c.totals).empty());
+}
+
+// Assumed-strain elements report the work of their spring, and nothing without one.
+TEST(ClosingReport, CountsAssumedStrainBodiesWithTheirSpringOnly) {
+  Case c;
+  for (hvi::deck::Body& b : c.model.bodies) b.element = hvi::deck::ElementKind::AssumedStrain;
+  c.model.bodies[1].hourglass_coefficient = 0.0;  // the plate: no spring
+  c.totals.body_hourglass[1] = 0.0;
+  c.totals.hourglass = 306.2;
+  std::vector<std::string> lines = closing_report(c.model, c.totals);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0], "hourglass energy 306.2 J, 3.3 % of the internal energy (sphere 6.5 %)");
+  c.model.bodies[0].hourglass_coefficient = 0.0;
   EXPECT_TRUE(closing_report(c.model, c.totals).empty());
 }
 

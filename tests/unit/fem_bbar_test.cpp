@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "fem_one_pass.hpp"
 #include "fem_test_support.hpp"
 #include "hvi/fem/element_forces.hpp"
 #include "hvi/fem/hex_hourglass.hpp"
@@ -14,54 +15,10 @@
 namespace {
 
 using hvi::fem::ElementFormulation;
-
-constexpr double kGrad[9] = {0.3, -1.1, 0.7, 0.4, -0.9, 0.25, -0.6, 0.8, 0.5};
-
-struct Pass {
-  hvi::fem::ElementSet elements;
-  std::vector<double> force, velocity;
-  double power() const {
-    double p = 0.0;
-    for (std::size_t k = 0; k < force.size(); ++k) p += force[k] * velocity[k];
-    return p;
-  }
-};
-
-// One pass over the elements: the mid-step nodes are `mid`, v the velocity, x^{n-1}, x^n = mid -+ dt/2 v.
-Pass one_pass(ElementFormulation formulation, const std::vector<std::int64_t>& conn, const std::vector<double>& mid,
-              const std::vector<double>& v, double dt, const hvi::material::MaterialModel& material,
-              double hourglass_coefficient, double bulk_linear, double bulk_quadratic) {
-  std::vector<double> x_old = mid, x_new = mid;
-  for (std::size_t k = 0; k < mid.size(); ++k) {
-    x_old[k] -= 0.5 * dt * v[k];
-    x_new[k] += 0.5 * dt * v[k];
-  }
-  const std::vector<hvi::material::MaterialModel> materials = {material};
-  Pass r{hvi::test::element_set(conn, x_old, materials, formulation), std::vector<double>(mid.size(), 0.0), v};
-  hvi::fem::ElementForceInput in;
-  in.node_position = x_new;
-  in.node_velocity = v;
-  in.dt = dt;
-  in.materials = materials;
-  in.settings.hourglass_coefficient = hourglass_coefficient;
-  in.settings.bulk_linear = bulk_linear;
-  in.settings.bulk_quadratic = bulk_quadratic;
-  in.first = 0;
-  in.last = r.elements.n_owned;
-  const auto result = hvi::fem::calc_forces_for_elements(in, r.elements, r.force);
-  EXPECT_EQ(result.newly_eroded, 0u);
-  return r;
-}
-
-std::vector<double> linear_velocity(const std::vector<double>& x, double scale) {
-  std::vector<double> v(x.size());
-  for (std::size_t n = 0; n < x.size() / 3; ++n)
-    for (int i = 0; i < 3; ++i) {
-      const double* g = &kGrad[3 * i];
-      v[3 * n + i] = scale * (g[0] * x[3 * n] + g[1] * x[3 * n + 1] + g[2] * x[3 * n + 2]);
-    }
-  return v;
-}
+using hvi::test::kGrad;
+using hvi::test::linear_velocity;
+using hvi::test::one_pass;
+using hvi::test::Pass;
 
 // Linear field on a distorted 3^3 patch: all 8 points of every element carry 2 G dt dev(D), the
 // interior nodes get no net force (bulk viscosity off: it depends on each element's length).
@@ -70,7 +27,7 @@ TEST(FemBBar, PatchTestIsExactAtEveryGaussPoint) {
   const hvi::test::BoxMesh mesh = hvi::test::box_mesh(3, h, 0.2);
   const std::vector<double> v = linear_velocity(mesh.position, 100.0);
   const hvi::material::MaterialModel steel = hvi::test::elastic_solid();
-  const Pass r = one_pass(ElementFormulation::BBar, mesh.connectivity, mesh.position, v, dt, steel, 0.0, 0.0, 0.0);
+  const Pass r = one_pass(ElementFormulation::EightPoint, mesh.connectivity, mesh.position, v, dt, steel, 0.0, 0.0, 0.0);
   const double trace = 100.0 * (kGrad[0] + kGrad[4] + kGrad[8]);
   const double D[6] = {100.0 * kGrad[0], 100.0 * kGrad[4], 100.0 * kGrad[8], 50.0 * (kGrad[5] + kGrad[7]),
                        50.0 * (kGrad[2] + kGrad[6]), 50.0 * (kGrad[1] + kGrad[3])};
@@ -94,7 +51,7 @@ TEST(FemBBar, HomogeneousDeformationMatchesOnePoint) {
   const std::vector<double> mid = hvi::test::as_positions(hvi::test::distorted_hex(0.2, 4));
   const std::vector<double> v = linear_velocity(mid, 100.0);
   const hvi::material::MaterialModel steel = hvi::test::elastic_solid();
-  const Pass bbar = one_pass(ElementFormulation::BBar, hvi::test::kOneHex, mid, v, 1e-7, steel, 0.0, 0.06, 1.5);
+  const Pass bbar = one_pass(ElementFormulation::EightPoint, hvi::test::kOneHex, mid, v, 1e-7, steel, 0.0, 0.06, 1.5);
   const Pass one = one_pass(ElementFormulation::OnePoint, hvi::test::kOneHex, mid, v, 1e-7, steel, 0.1, 0.06, 1.5);
   double largest = 0.0, sum[3] = {0, 0, 0};
   for (double f : one.force) largest = std::max(largest, std::abs(f));
@@ -121,7 +78,7 @@ TEST(FemBBar, BendingModeIsResistedByShearOnlyWithoutLocking) {
   std::vector<double> v(24, 0.0);
   for (int I = 0; I < 8; ++I) v[3 * I] = hvi::fem::kHourglassBase[2][I];  // xi eta
   for (double K : {2.0 * G, 5000.0 * G}) {
-    const Pass r = one_pass(ElementFormulation::BBar, hvi::test::kOneHex, mid, v, dt,
+    const Pass r = one_pass(ElementFormulation::EightPoint, hvi::test::kOneHex, mid, v, dt,
                             hvi::test::elastic_solid(K, G), 0.0, 0.0, 0.0);
     EXPECT_NEAR(-r.power(), 28.0 / 9.0 * G * dt, 1e-6 * 28.0 / 9.0 * G * dt) << "K/G " << K / G;
     EXPECT_NEAR(r.elements.f64(r.elements.col.density)[0], 7850.0, 1e-12 * 7850.0);
@@ -138,14 +95,14 @@ TEST(FemBBar, EveryHourglassModeIsResistedWithoutHourglassControl) {
     for (int axis = 0; axis < 3; ++axis) {
       std::vector<double> v(24, 0.0);
       for (int I = 0; I < 8; ++I) v[3 * I + axis] = hvi::fem::kHourglassBase[alpha][I];
-      const Pass r = one_pass(ElementFormulation::BBar, hvi::test::kOneHex, mid, v, 1e-9,
+      const Pass r = one_pass(ElementFormulation::EightPoint, hvi::test::kOneHex, mid, v, 1e-9,
                               hvi::test::elastic_solid(), 0.0, 0.0, 0.0);
       EXPECT_LT(r.power(), -1e-3 * 80e9 * 1e-9) << "mode " << alpha << " axis " << axis;
     }
 }
 
 // A model with B-bar and one-point bodies keeps all its elements in one set of 8 points per element
-// (ElementFormulation::BBar storage, ElementForceInput::body_settings): each element then steps exactly as
+// (ElementFormulation::EightPoint storage, ElementForceInput::body_settings): each element then steps exactly as
 // it would in a set of its own formulation. Two distorted elements, body 0 one-point with stiffness
 // hourglass control, body 1 B-bar, plastic steel, 20 steps of a velocity with hourglass and shear
 // parts: the same forces and states bit for bit, and the one-point element's 8 points all hold its one.
@@ -182,9 +139,9 @@ TEST(FemBBar, MixedSetStepsEachElementAsItsOwnFormulation) {
     for (std::size_t e = 0; e < body_column.size(); ++e) body_column[e] = body < 0 ? static_cast<int>(e) : body;
     return r;
   };
-  Run mixed = make(ElementFormulation::BBar, 0, 16, {settings, bbar_settings}, -1);
+  Run mixed = make(ElementFormulation::EightPoint, 0, 16, {settings, bbar_settings}, -1);
   Run one = make(ElementFormulation::OnePoint, 0, 8, {}, 0);
-  Run full = make(ElementFormulation::BBar, 8, 8, {}, 1);
+  Run full = make(ElementFormulation::EightPoint, 8, 8, {}, 1);
   const double dt = 2e-9;
   for (int step = 0; step <= 20; ++step)
     for (Run* r : {&mixed, &one, &full}) {

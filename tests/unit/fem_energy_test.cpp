@@ -3,9 +3,10 @@
 // that excites hourglass modes, for 300 steps. Kinetic energy (at whole steps, the mean of the two
 // half-step values) plus internal energy (elastic + bulk-viscosity heat) plus the work done on the
 // hourglass control stays at its initial value: the forces and the energy updates are consistent.
-// Measured: relative errors 1.4e-5 (one point, viscous), 1.3e-5 (stiffness), 1.3e-5 (B-bar), falling
-// as dt^2; before the hourglass work was made trapezoidal the viscous form was off by 6e-3 (first
-// order), and with per-point B-bar energies by 5e-3.
+// Measured: relative errors 1.4e-5 (one point, viscous), 1.3e-5 (stiffness), 1.3e-5 (B-bar),
+// 1.3e-5 (assumed strain, with and without the spring), falling as dt^2; before the hourglass work
+// was made trapezoidal the viscous form was off by 6e-3 (first order), and with per-point B-bar
+// energies by 5e-3.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,7 +18,8 @@
 
 namespace {
 
-double run_patch(hvi::fem::ElementFormulation formulation, hvi::deck::HourglassKind hourglass, double* hourglass_share) {
+double run_patch(hvi::fem::ElementFormulation formulation, hvi::deck::HourglassKind hourglass, double* hourglass_share,
+                 hvi::deck::ElementKind element = hvi::deck::ElementKind::OnePoint, double coefficient = 0.1) {
   const double h = 1e-3;
   hvi::test::BoxMesh mesh = hvi::test::box_mesh(4, h, 0.2);
   const std::vector<hvi::material::MaterialModel> steel = {hvi::test::elastic_solid()};
@@ -34,7 +36,8 @@ double run_patch(hvi::fem::ElementFormulation formulation, hvi::deck::HourglassK
   in.node_velocity = v;
   in.materials = steel;
   in.settings.hourglass = hourglass;
-  in.settings.hourglass_coefficient = 0.1;
+  in.settings.element = element;
+  in.settings.hourglass_coefficient = coefficient;
   in.first = 0;
   in.last = el.n_owned;
   // Kinetic energy at t^n: 1/2 m v^{n-1/2} . v^{n+1/2}, the leapfrog's own (for a linear system it
@@ -80,8 +83,16 @@ TEST(FemEnergy, LeapfrogConservesEnergyWithHourglassAndBulkViscosity) {
   EXPECT_GT(share, 0.01);  // the hourglass control does take energy
   EXPECT_LT(run_patch(ElementFormulation::OnePoint, HourglassKind::Stiffness, &share), 1e-4);
   EXPECT_GT(share, 0.01);
-  EXPECT_LT(run_patch(ElementFormulation::BBar, HourglassKind::Viscous, &share), 1e-4);
+  EXPECT_LT(run_patch(ElementFormulation::EightPoint, HourglassKind::Viscous, &share), 1e-4);
   EXPECT_EQ(share, 0.0);  // no hourglass control in the B-bar element
+  // The assumed-strain element: its material points resist the patterns (internal energy), and the
+  // optional spring on top is hourglass work.
+  using hvi::deck::ElementKind;
+  const ElementFormulation eight = ElementFormulation::EightPoint;
+  EXPECT_LT(run_patch(eight, HourglassKind::Stiffness, &share, ElementKind::AssumedStrain, 0.0), 1e-4);
+  EXPECT_EQ(share, 0.0);
+  EXPECT_LT(run_patch(eight, HourglassKind::Stiffness, &share, ElementKind::AssumedStrain, 0.1), 1e-4);
+  EXPECT_GT(share, 0.001);
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ hvi::fem::ElementForceInput pass_input(std::span<const double> x, std::span<cons
 // The element is turned inside out over one step (its top face pushed through the bottom one): the
 // pass flags it kErodedInverted, adds no force, and leaves its state as it was; nothing is NaN.
 TEST(FemErosion, InvertedElementIsFlaggedWithoutNaN) {
-  for (auto formulation : {ElementFormulation::OnePoint, ElementFormulation::BBar}) {
+  for (auto formulation : {ElementFormulation::OnePoint, ElementFormulation::EightPoint}) {
     const std::vector<double> x_old = hvi::test::as_positions(hvi::test::distorted_hex(0.1, 2));
     std::vector<double> x_new = x_old, v(24, 0.0);
     const double dt = 1e-6;
@@ -61,12 +61,12 @@ TEST(FemErosion, BBarFlagsNegativeJacobianThatOnePointTolerates) {
   x[3 * 6 + 0] = x[3 * 6 + 1] = x[3 * 6 + 2] = 0.2;  // node 6 from (1,1,1) to near node 0
   const std::vector<double> v(24, 0.0);
   const std::vector<hvi::material::MaterialModel> steel = {hvi::test::elastic_solid()};
-  for (auto formulation : {ElementFormulation::OnePoint, ElementFormulation::BBar}) {
+  for (auto formulation : {ElementFormulation::OnePoint, ElementFormulation::EightPoint}) {
     hvi::fem::ElementSet el = hvi::test::element_set(hvi::test::kOneHex, x, steel, formulation);
     std::vector<double> f(24, 0.0);
     const auto result = hvi::fem::calc_forces_for_elements(pass_input(x, v, 0.0, steel, 1), el, f);
     EXPECT_GT(el.f64(el.col.reference_volume)[0], 0.0);
-    EXPECT_EQ(result.newly_eroded, formulation == ElementFormulation::BBar ? 1u : 0u);
+    EXPECT_EQ(result.newly_eroded, formulation == ElementFormulation::EightPoint ? 1u : 0u);
   }
 }
 

@@ -77,7 +77,7 @@ TEST(FemUniaxialStrain, SmallStrainFollowsHooke) {
 TEST(FemUniaxialStrain, BBarSmallStrainFollowsHookeAtEveryPoint) {
   const double speed = 1.0, dt = 1e-10;
   const int steps = 10;
-  const Compression c = compress(hvi::fem::ElementFormulation::BBar, speed, dt, steps, 0.0, 0.0);
+  const Compression c = compress(hvi::fem::ElementFormulation::EightPoint, speed, dt, steps, 0.0, 0.0);
   for (int g = 0; g < 8; ++g) expect_hooke(c.elements, -speed * dt * steps / kH, g);
 }
 
@@ -86,7 +86,7 @@ TEST(FemUniaxialStrain, BBarSmallStrainFollowsHookeAtEveryPoint) {
 TEST(FemUniaxialStrain, InternalEnergyEqualsWorkOfNodalForces) {
   const double speed = 100.0, dt = 1e-9;
   const int steps = 200;
-  for (auto formulation : {hvi::fem::ElementFormulation::OnePoint, hvi::fem::ElementFormulation::BBar}) {
+  for (auto formulation : {hvi::fem::ElementFormulation::OnePoint, hvi::fem::ElementFormulation::EightPoint}) {
     const Compression c = compress(formulation, speed, dt, steps, 0.06, 1.5);
     const hvi::fem::ElementSet& el = c.elements;
     const double mass = el.f64(el.col.mass)[0];

@@ -77,8 +77,9 @@ struct SphSettings {
 };
 
 enum class HourglassKind { Viscous, Stiffness };
-// one_point: uniform-strain hexahedron + hourglass control; bbar: 2x2x2 points, mean dilatation.
-enum class ElementKind { OnePoint, BBar };
+// one_point: uniform-strain hexahedron + hourglass control; bbar: 2x2x2 points, mean dilatation;
+// assumed_strain: one-point kinematics, its hourglass part resisted by the material at 2x2x2 points.
+enum class ElementKind { OnePoint, BBar, AssumedStrain };
 struct FemSettings {
   ElementKind element = ElementKind::OnePoint;
   HourglassKind hourglass = HourglassKind::Viscous;

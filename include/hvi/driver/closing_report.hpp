@@ -1,7 +1,8 @@
 #pragma once
 // The lines run.log ends with, after "done:" (docs/output.md run.log): how many elements eroded and
-// why, and how much of the internal energy the hourglass control took, per one-point FE body, with a warning
-// where a body is above the usual 10 % guideline for one-point elements.
+// why, and how much of the internal energy the hourglass control took, per FE body that has one
+// (one-point elements, and assumed-strain elements with their spring on), with a warning where a
+// body is above the usual 10 % guideline.
 #include <string>
 #include <vector>
 
@@ -19,7 +20,7 @@ inline constexpr double kHourglassWarningShare = 0.10;
 std::string describe_erosion(const ErodedElements& eroded);
 
 // The closing lines for the totals at the end of a run: erosion (when any element eroded), the
-// hourglass energy (when any FE body has one-point elements) and one warning per body above the
+// hourglass energy (when any FE body has hourglass control) and one warning per body above the
 // guideline.
 std::vector<std::string> closing_report(const deck::Model& model, const Totals& totals);
 

@@ -9,8 +9,9 @@
 // x^n. The material update is the one particles use (material::update_material_point).
 //
 // Per active element:
-//   1. L = (1/V) sum_I v_I (x) B_I on x^{n-1/2} (one point) or per Gauss point with the mean
-//      dilatation (B-bar); rho^n = m / V(x^n);
+//   1. L = (1/V) sum_I v_I (x) B_I on x^{n-1/2} (one point), per Gauss point with the mean
+//      dilatation (B-bar), or L plus the hourglass gradients at each Gauss point (assumed strain,
+//      assumed_strain_hex.cpp); rho^n = m / V(x^n);
 //   2. bulk viscosity q^n (bulk_viscosity.hpp) from tr D, rho^n, L_e(x^n) and the sound speed of the
 //      last step. Its work enters the energy as LS-DYNA's "p + q" work term, time-centred like the
 //      pressure: e += -(q^{n-1} + q^n)/2 (1/rho^n - 1/rho^{n-1}), added before the material update so
@@ -20,7 +21,8 @@
 //      (column bulk_viscosity);
 //   3. update_material_point (Jaumann rate, EOS, strength, damage; B-bar: at each Gauss point, the
 //      element then taking the volume-weighted mean energy and pressure, bbar_hex.cpp), then the nodal
-//      forces of sigma = s - (p + q) I and, one point only, the hourglass forces (hex_hourglass.hpp);
+//      forces of sigma = s - (p + q) I and, one point and assumed strain, the hourglass forces of
+//      the deck's control (hex_hourglass.hpp);
 //   4. the element time step (3.2.17) with the new sound speed;
 //   5. erosion checks (erosion.hpp). An element eroded in this pass adds no force and no time step;
 //      an inverted one keeps its state of the last step (nothing is computed from a negative volume).
@@ -47,8 +49,9 @@ struct ElementForceInput {
   deck::FemSettings settings;
   // Per body index (may be empty: `settings` for every element): each body's own settings, its
   // element and its hourglass control ([[body]] element, hourglass). In a set that stores 8 points
-  // per element (ElementSet(BBar)) a body whose element is one-point keeps each element's state in
-  // all 8 points; with no body settings every element of such a set is B-bar.
+  // per element (ElementSet(EightPoint)) a body whose element is one-point keeps each element's state
+  // in all 8 points; with no body settings every element of such a set is `settings.element`, B-bar
+  // if that is one-point.
   std::span<const deck::FemSettings> body_settings;
   ErosionLimits erosion;
   std::size_t first = 0, last = 0;        // element rows [first, last)

@@ -13,11 +13,11 @@
 
 namespace hvi::fem {
 
-// Proposed deck key: [fem] element = "one_point" | "bbar".
-//   one_point: Flanagan-Belytschko uniform-strain element + hourglass control (LS-DYNA ELFORM 1);
-//   bbar:      2x2x2 Gauss points for the deviator, the mean dilatation for the volume (no volumetric
-//              locking in plastic flow, no hourglass modes; about 8 times the material work).
-enum class ElementFormulation { OnePoint, BBar };
+// How many material points each element stores (deck [fem] / [[body]] element, model.hpp):
+//   OnePoint:   every element is a one-point element (Flanagan-Belytschko + hourglass control);
+//   EightPoint: some body has B-bar or assumed-strain elements (one material point per Gauss point);
+//               a one-point element of such a set keeps its one state in all 8.
+enum class ElementFormulation { OnePoint, EightPoint };
 
 int points_per_element(ElementFormulation formulation);
 
