@@ -63,14 +63,9 @@ void calc_hourglass_gradients(const HexVectors& x, HourglassGradients& H) {
       J[2][j] += x.z[I] * d[j];
     }
   }
-  // Cofactors C_ij: (J^-1)_ji = C_ij / det J, so (J^-T u)_i = sum_j C_ij u_j / det J.
-  const double C[3][3] = {{J[1][1] * J[2][2] - J[1][2] * J[2][1], J[1][2] * J[2][0] - J[1][0] * J[2][2],
-                           J[1][0] * J[2][1] - J[1][1] * J[2][0]},
-                          {J[0][2] * J[2][1] - J[0][1] * J[2][2], J[0][0] * J[2][2] - J[0][2] * J[2][0],
-                           J[0][1] * J[2][0] - J[0][0] * J[2][1]},
-                          {J[0][1] * J[1][2] - J[0][2] * J[1][1], J[0][2] * J[1][0] - J[0][0] * J[1][2],
-                           J[0][0] * J[1][1] - J[0][1] * J[1][0]}};
-  const double det = J[0][0] * C[0][0] + J[0][1] * C[0][1] + J[0][2] * C[0][2];
+  // (J^-T u)_i = sum_j C_ij u_j / det J with the cofactors C.
+  double C[3][3];
+  const double det = cofactors(J, C);
   H.regular = det > 0.0;
   if (!H.regular) return;
   const double inv = 1.0 / det;
@@ -154,12 +149,8 @@ ElementOutcome calc_assumed_strain_hex(const ElementStep& step, const ElementArr
   out.hourglass_work = add_hourglass_control(step, B, volume, density, c, last_stiffness_scale(fem, a, e), L0,
                                              a.hourglass_stress + 12 * e, out.force);
 
-  out.time_step = element_time_step(fem.bulk_linear, fem.bulk_quadratic, c, length, trace);
   out.failed = all_failed;
-  a.volume[e] = volume;
-  a.sound_speed[e] = c;
-  a.bulk_viscosity[e] = q;
-  a.time_step[e] = out.time_step;
+  keep_element_state(a, e, fem, volume, c, q, length, trace, out);
   return out;
 }
 

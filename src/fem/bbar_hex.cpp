@@ -100,12 +100,8 @@ ElementOutcome calc_bbar_hex(const ElementStep& step, const ElementArrays& a, st
   const double isotropic[6] = {-p, -p, -p, 0.0, 0.0, 0.0};
   add_stress_forces(B, isotropic, 1.0, out.force);
 
-  out.time_step = element_time_step(fem.bulk_linear, fem.bulk_quadratic, c, length, mean_trace);
   out.failed = all_failed;
-  a.volume[e] = volume;
-  a.sound_speed[e] = c;
-  a.bulk_viscosity[e] = q;
-  a.time_step[e] = out.time_step;
+  keep_element_state(a, e, fem, volume, c, q, length, mean_trace, out);
   return out;
 }
 

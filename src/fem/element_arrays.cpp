@@ -1,6 +1,7 @@
 #include <algorithm>
 
 #include "element_kernels.hpp"
+#include "hvi/fem/bulk_viscosity.hpp"
 
 namespace hvi::fem {
 
@@ -58,6 +59,15 @@ void ElementArrays::store(std::size_t k, const material::PointState& s) const {
   critical_work[k] = s.damage.critical_work;
   burn_fraction[k] = s.burn_fraction;
   failed[k] = s.failed ? 1 : 0;
+}
+
+void keep_element_state(const ElementArrays& a, std::size_t e, const deck::FemSettings& fem, double volume,
+                        double sound_speed, double bulk_viscosity, double length, double trace, ElementOutcome& out) {
+  out.time_step = element_time_step(fem.bulk_linear, fem.bulk_quadratic, sound_speed, length, trace);
+  a.volume[e] = volume;
+  a.sound_speed[e] = sound_speed;
+  a.bulk_viscosity[e] = bulk_viscosity;
+  a.time_step[e] = out.time_step;
 }
 
 double advance_material_point(const ElementArrays& a, std::size_t k, const ElementStep& step, const double* L,

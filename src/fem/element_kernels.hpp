@@ -63,6 +63,11 @@ double add_hourglass_control(const ElementStep& step, const HexVectors& B, doubl
 // kept: read before the kernel overwrites them.
 double last_stiffness_scale(const deck::FemSettings& fem, const ElementArrays& a, std::size_t e);
 
+// The end of every kernel: the element's time step (3.2.17) into out and its row, and the volume,
+// sound speed and bulk viscosity the next step starts from.
+void keep_element_state(const ElementArrays& a, std::size_t e, const deck::FemSettings& fem, double volume,
+                        double sound_speed, double bulk_viscosity, double length, double trace, ElementOutcome& out);
+
 ElementOutcome calc_one_point_hex(const ElementStep& step, const ElementArrays& a, std::size_t e);
 ElementOutcome calc_bbar_hex(const ElementStep& step, const ElementArrays& a, std::size_t e);
 ElementOutcome calc_assumed_strain_hex(const ElementStep& step, const ElementArrays& a, std::size_t e);

@@ -117,6 +117,19 @@ double characteristic_length(const HexVectors& c, double volume) {
   return max_area2 > 0.0 ? 2.0 * volume / std::sqrt(max_area2) : 0.0;
 }
 
+double cofactors(const double J[3][3], double C[3][3]) {
+  C[0][0] = J[1][1] * J[2][2] - J[1][2] * J[2][1];
+  C[0][1] = J[1][2] * J[2][0] - J[1][0] * J[2][2];
+  C[0][2] = J[1][0] * J[2][1] - J[1][1] * J[2][0];
+  C[1][0] = J[0][2] * J[2][1] - J[0][1] * J[2][2];
+  C[1][1] = J[0][0] * J[2][2] - J[0][2] * J[2][0];
+  C[1][2] = J[0][1] * J[2][0] - J[0][0] * J[2][1];
+  C[2][0] = J[0][1] * J[1][2] - J[0][2] * J[1][1];
+  C[2][1] = J[0][2] * J[1][0] - J[0][0] * J[1][2];
+  C[2][2] = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+  return J[0][0] * C[0][0] + J[0][1] * C[0][1] + J[0][2] * C[0][2];
+}
+
 double shape_gradient_at(const HexVectors& c, double xi, double eta, double zeta, HexVectors& grad) {
   double dxi[8], deta[8], dzeta[8];  // dN_I / d(xi, eta, zeta)
   for (int I = 0; I < 8; ++I) {
@@ -134,14 +147,8 @@ double shape_gradient_at(const HexVectors& c, double xi, double eta, double zeta
       J[2][j] += c.z[I] * *d[j];
     }
   }
-  // Cofactors: (J^-1)_ji = C_ij / det J.
-  const double C[3][3] = {{J[1][1] * J[2][2] - J[1][2] * J[2][1], J[1][2] * J[2][0] - J[1][0] * J[2][2],
-                           J[1][0] * J[2][1] - J[1][1] * J[2][0]},
-                          {J[0][2] * J[2][1] - J[0][1] * J[2][2], J[0][0] * J[2][2] - J[0][2] * J[2][0],
-                           J[0][1] * J[2][0] - J[0][0] * J[2][1]},
-                          {J[0][1] * J[1][2] - J[0][2] * J[1][1], J[0][2] * J[1][0] - J[0][0] * J[1][2],
-                           J[0][0] * J[1][1] - J[0][1] * J[1][0]}};
-  const double det = J[0][0] * C[0][0] + J[0][1] * C[0][1] + J[0][2] * C[0][2];
+  double C[3][3];
+  const double det = cofactors(J, C);
   if (!(det > 0.0)) return det;
   const double inv = 1.0 / det;
   // dN/dx_i = sum_j (J^-1)_ji dN/dxi_j = sum_j C_ij dN/dxi_j / det J.

@@ -85,13 +85,9 @@ ElementOutcome calc_one_point_hex(const ElementStep& step, const ElementArrays& 
   out.hourglass_work = add_hourglass_control(step, B, volume, density, c, last_stiffness_scale(fem, a, e), L,
                                              a.hourglass_stress + 12 * e, out.force);
 
-  out.time_step = element_time_step(fem.bulk_linear, fem.bulk_quadratic, c, length, trace);
   out.failed = a.failed[k] != 0;
   out.plastic_strain = a.plastic_strain[k];
-  a.volume[e] = volume;
-  a.sound_speed[e] = c;
-  a.bulk_viscosity[e] = q;
-  a.time_step[e] = out.time_step;
+  keep_element_state(a, e, fem, volume, c, q, length, trace, out);
   return out;
 }
 

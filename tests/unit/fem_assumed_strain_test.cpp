@@ -17,7 +17,6 @@ namespace {
 
 using hvi::deck::ElementKind;
 using hvi::fem::ElementFormulation;
-using hvi::test::kGrad;
 using hvi::test::one_pass;
 using hvi::test::Pass;
 
@@ -28,54 +27,45 @@ Pass assumed_strain_pass(const std::vector<std::int64_t>& conn, const std::vecto
                   ElementKind::AssumedStrain);
 }
 
-// A linear field on a distorted 3^3 patch, with the spring on top switched on: every point of every
-// element carries 2 G dt dev(D), and the interior nodes get no net force.
+// The patch test (fem_one_pass.hpp) with the spring on top switched on. The one-point element
+// leaves 1.1e-10 of the force scale at interior nodes on this mesh (round-off in the pressure K dV/V
+// of a 1e-5 volume change): this element adds nothing to it.
 TEST(FemAssumedStrain, PatchTestIsExactAtEveryPoint) {
-  const double h = 1e-3, dt = 1e-7;
-  const hvi::test::BoxMesh mesh = hvi::test::box_mesh(3, h, 0.2);
-  const std::vector<double> v = hvi::test::linear_velocity(mesh.position, 100.0);
-  const hvi::material::MaterialModel steel = hvi::test::elastic_solid();
-  const Pass r = one_pass(ElementFormulation::EightPoint, mesh.connectivity, mesh.position, v, dt, steel, 0.1, 0.0,
-                          0.0, ElementKind::AssumedStrain);
-  const double trace = 100.0 * (kGrad[0] + kGrad[4] + kGrad[8]);
-  const double D[6] = {100.0 * kGrad[0], 100.0 * kGrad[4], 100.0 * kGrad[8], 50.0 * (kGrad[5] + kGrad[7]),
-                       50.0 * (kGrad[2] + kGrad[6]), 50.0 * (kGrad[1] + kGrad[3])};
-  const double two_g_dt = 2.0 * steel.shear_modulus * dt;
-  const auto s = r.elements.f64(r.elements.col.stress_dev);
-  for (std::size_t k = 0; k < 8 * r.elements.n_owned; ++k)
-    for (int c = 0; c < 6; ++c) {
-      const double expected = two_g_dt * (c < 3 ? D[c] - trace / 3.0 : D[c]);
-      EXPECT_NEAR(s[6 * k + c], expected, 1e-9 * two_g_dt * 100.0) << "point " << k;
-    }
-  // The one-point element leaves 1.1e-10 of the scale at interior nodes on this mesh (round-off in
-  // the pressure K dV/V of a 1e-5 volume change): this element adds nothing to it.
-  const double scale = two_g_dt * 100.0 * h * h;
-  for (std::size_t n = 0; n < mesh.nodes(); ++n) {
-    if (!mesh.interior(n)) continue;
-    for (int d = 0; d < 3; ++d) EXPECT_NEAR(r.force[3 * n + d], 0.0, 1.2e-10 * scale) << "node " << n;
-  }
+  hvi::test::expect_exact_patch(ElementFormulation::EightPoint, ElementKind::AssumedStrain, 0.1, 1.2e-10);
 }
 
-// Forces of one element at rest whose 8 points hold the deviators `stress` (6 per point).
-std::vector<double> forces_of_stress(ElementKind kind, const std::vector<double>& x,
-                                     const std::vector<double>& stress) {
-  const std::vector<hvi::material::MaterialModel> steel = {hvi::test::elastic_solid()};
-  hvi::fem::ElementSet set = hvi::test::element_set(hvi::test::kOneHex, x, steel, ElementFormulation::EightPoint);
+// One pass over one element at x moving with v, with no hourglass spring; its 8 points start from
+// the deviators `stress` (6 per point) when given.
+struct SinglePass {
+  std::vector<double> force;
+  hvi::fem::ElementForceResult result;
+};
+SinglePass single_pass(ElementKind kind, const std::vector<double>& x, const std::vector<double>& v,
+                       const hvi::material::MaterialModel& material, const std::vector<double>& stress = {}) {
+  const std::vector<hvi::material::MaterialModel> materials = {material};
+  hvi::fem::ElementSet set = hvi::test::element_set(hvi::test::kOneHex, x, materials, ElementFormulation::EightPoint);
   auto s = set.f64(set.col.stress_dev);
   std::copy(stress.begin(), stress.end(), s.begin());
-  const std::vector<double> v(24, 0.0);
-  std::vector<double> force(24, 0.0);
+  SinglePass r{std::vector<double>(24, 0.0), {}};
   hvi::fem::ElementForceInput in;
   in.node_position = x;
   in.node_velocity = v;
   in.dt = 1e-9;
-  in.materials = steel;
+  in.materials = materials;
   in.settings.element = kind;
   in.settings.hourglass_coefficient = 0.0;
   in.first = 0;
   in.last = 1;
-  EXPECT_EQ(hvi::fem::calc_forces_for_elements(in, set, force).newly_eroded, 0u);
-  return force;
+  r.result = hvi::fem::calc_forces_for_elements(in, set, r.force);
+  return r;
+}
+
+// Forces of one element at rest whose 8 points hold the deviators `stress`.
+std::vector<double> forces_of_stress(ElementKind kind, const std::vector<double>& x,
+                                     const std::vector<double>& stress) {
+  const SinglePass r = single_pass(kind, x, std::vector<double>(24, 0.0), hvi::test::elastic_solid(), stress);
+  EXPECT_EQ(r.result.newly_eroded, 0u);
+  return r.force;
 }
 
 // On a parallelepiped the Jacobian is the same at every point, so the expansion about the centre is
@@ -168,27 +158,15 @@ TEST(FemAssumedStrain, DoesNotInvertAtAGaussPointOfAnElementOfPositiveVolume) {
   const std::vector<double> mid = hvi::test::as_positions(c);
   std::vector<double> v(24);
   for (int k = 0; k < 24; ++k) v[k] = 10.0 * hvi::test::hash_unit(k, 7);
-  const std::vector<hvi::material::MaterialModel> steel = {hvi::test::plastic_steel()};
   for (ElementKind kind : {ElementKind::BBar, ElementKind::AssumedStrain}) {
-    hvi::fem::ElementSet set = hvi::test::element_set(hvi::test::kOneHex, mid, steel, ElementFormulation::EightPoint);
-    std::vector<double> force(24, 0.0);
-    hvi::fem::ElementForceInput in;
-    in.node_position = mid;
-    in.node_velocity = v;
-    in.dt = 1e-9;
-    in.materials = steel;
-    in.settings.element = kind;
-    in.settings.hourglass_coefficient = 0.0;
-    in.first = 0;
-    in.last = 1;
-    const auto result = hvi::fem::calc_forces_for_elements(in, set, force);
-    EXPECT_EQ(result.newly_eroded, kind == ElementKind::BBar ? 1u : 0u);
+    const SinglePass r = single_pass(kind, mid, v, hvi::test::plastic_steel());
+    EXPECT_EQ(r.result.newly_eroded, kind == ElementKind::BBar ? 1u : 0u);
     if (kind == ElementKind::AssumedStrain) {
       double sum = 0.0;
-      for (double f : force) sum += std::abs(f);
+      for (double f : r.force) sum += std::abs(f);
       EXPECT_TRUE(std::isfinite(sum));
       EXPECT_GT(sum, 0.0);
-      EXPECT_TRUE(std::isfinite(result.min_time_step));
+      EXPECT_TRUE(std::isfinite(r.result.min_time_step));
     }
   }
 }

@@ -15,34 +15,13 @@
 namespace {
 
 using hvi::fem::ElementFormulation;
-using hvi::test::kGrad;
 using hvi::test::linear_velocity;
 using hvi::test::one_pass;
 using hvi::test::Pass;
 
-// Linear field on a distorted 3^3 patch: all 8 points of every element carry 2 G dt dev(D), the
-// interior nodes get no net force (bulk viscosity off: it depends on each element's length).
+// Linear field on a distorted 3^3 patch: all 8 points of every element exact (fem_one_pass.hpp).
 TEST(FemBBar, PatchTestIsExactAtEveryGaussPoint) {
-  const double h = 1e-3, dt = 1e-7;
-  const hvi::test::BoxMesh mesh = hvi::test::box_mesh(3, h, 0.2);
-  const std::vector<double> v = linear_velocity(mesh.position, 100.0);
-  const hvi::material::MaterialModel steel = hvi::test::elastic_solid();
-  const Pass r = one_pass(ElementFormulation::EightPoint, mesh.connectivity, mesh.position, v, dt, steel, 0.0, 0.0, 0.0);
-  const double trace = 100.0 * (kGrad[0] + kGrad[4] + kGrad[8]);
-  const double D[6] = {100.0 * kGrad[0], 100.0 * kGrad[4], 100.0 * kGrad[8], 50.0 * (kGrad[5] + kGrad[7]),
-                       50.0 * (kGrad[2] + kGrad[6]), 50.0 * (kGrad[1] + kGrad[3])};
-  const double two_g_dt = 2.0 * steel.shear_modulus * dt;
-  const auto s = r.elements.f64(r.elements.col.stress_dev);
-  for (std::size_t k = 0; k < 8 * r.elements.n_owned; ++k)
-    for (int c = 0; c < 6; ++c) {
-      const double expected = two_g_dt * (c < 3 ? D[c] - trace / 3.0 : D[c]);
-      EXPECT_NEAR(s[6 * k + c], expected, 1e-9 * two_g_dt * 100.0) << "point " << k;
-    }
-  const double scale = two_g_dt * 100.0 * h * h;
-  for (std::size_t n = 0; n < mesh.nodes(); ++n) {
-    if (!mesh.interior(n)) continue;
-    for (int d = 0; d < 3; ++d) EXPECT_NEAR(r.force[3 * n + d], 0.0, 1e-10 * scale) << "node " << n;
-  }
+  hvi::test::expect_exact_patch(ElementFormulation::EightPoint, hvi::deck::ElementKind::BBar, 0.0, 1e-10);
 }
 
 // Homogeneous deformation of one distorted element, bulk viscosity on: B-bar and one-point give the

@@ -63,4 +63,32 @@ inline std::vector<double> linear_velocity(const std::vector<double>& x, double 
   return v;
 }
 
+// The patch test on a distorted 3^3 mesh for a linear velocity field: every material point of every
+// element carries 2 G dt dev(D), and the interior nodes get no net force (to force_tolerance times
+// the force scale 2 G dt |grad v| h^2; bulk viscosity off: it depends on each element's length).
+inline void expect_exact_patch(fem::ElementFormulation formulation, deck::ElementKind element,
+                               double hourglass_coefficient, double force_tolerance) {
+  const double h = 1e-3, dt = 1e-7;
+  const BoxMesh mesh = box_mesh(3, h, 0.2);
+  const std::vector<double> v = linear_velocity(mesh.position, 100.0);
+  const material::MaterialModel steel = elastic_solid();
+  const Pass r = one_pass(formulation, mesh.connectivity, mesh.position, v, dt, steel, hourglass_coefficient, 0.0,
+                          0.0, element);
+  const double trace = 100.0 * (kGrad[0] + kGrad[4] + kGrad[8]);
+  const double D[6] = {100.0 * kGrad[0], 100.0 * kGrad[4], 100.0 * kGrad[8], 50.0 * (kGrad[5] + kGrad[7]),
+                       50.0 * (kGrad[2] + kGrad[6]), 50.0 * (kGrad[1] + kGrad[3])};
+  const double two_g_dt = 2.0 * steel.shear_modulus * dt;
+  const auto s = r.elements.f64(r.elements.col.stress_dev);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(r.elements.points()) * r.elements.n_owned; ++k)
+    for (int c = 0; c < 6; ++c) {
+      const double expected = two_g_dt * (c < 3 ? D[c] - trace / 3.0 : D[c]);
+      EXPECT_NEAR(s[6 * k + c], expected, 1e-9 * two_g_dt * 100.0) << "point " << k;
+    }
+  const double scale = two_g_dt * 100.0 * h * h;
+  for (std::size_t n = 0; n < mesh.nodes(); ++n) {
+    if (!mesh.interior(n)) continue;
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(r.force[3 * n + d], 0.0, force_tolerance * scale) << "node " << n;
+  }
+}
+
 }  // namespace hvi::test

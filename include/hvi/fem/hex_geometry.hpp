@@ -32,6 +32,10 @@ double hex_volume(const HexVectors& c, const HexVectors& b);
 // its vector area, |d1 x d2| / 2 with d1, d2 its diagonals: exact for a planar face.
 double characteristic_length(const HexVectors& c, double volume);
 
+// The cofactors of a 3x3 matrix, C_ij = d(det J)/dJ_ij, so that (J^-1)_ji = C_ij / det J; returns
+// det J.
+double cofactors(const double J[3][3], double C[3][3]);
+
 // Gradients of the shape functions at one point of the parent cube: dN_I/dx_j = J^-T dN_I/dxi.
 // Returns det J (the volume per unit parent volume there); the gradients are only written when
 // det J > 0, i.e. when the map is orientation preserving at that point.
