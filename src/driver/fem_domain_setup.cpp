@@ -15,6 +15,7 @@
 #include "hvi/material/explosive_burn.hpp"
 #include "hvi/material/material_point.hpp"
 #include "hvi/parallel/element_partition.hpp"
+#include "hvi/parallel/item_exchange.hpp"
 #include "hvi/parallel/row_exchange.hpp"
 
 namespace hvi::driver {
@@ -40,19 +41,19 @@ fem::ElementFormulation formulation_of(const deck::Model& model) {
 
 // The sum of every rank's (id, value) terms, added in id order: the same bits on any partition
 // (a reduction would group them by rank). Collective; for setup-time sums (all terms go to rank 0).
-double sum_in_id_order(const std::vector<std::pair<std::uint64_t, double>>& terms, MPI_Comm comm) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
+struct IdTerm {
+  std::uint64_t id;
+  double value;
+};
+double sum_in_id_order(const std::vector<IdTerm>& terms, MPI_Comm comm) {
+  int size = 1;
   MPI_Comm_size(comm, &size);
-  const int bytes = static_cast<int>(terms.size() * sizeof(terms[0]));
-  std::vector<int> counts(size), at(size, 0);
-  MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-  for (int r = 1; r < size; ++r) at[r] = at[r - 1] + counts[r - 1];
-  std::vector<std::pair<std::uint64_t, double>> all(rank == 0 ? (at[size - 1] + counts[size - 1]) / sizeof(terms[0]) : 0);
-  MPI_Gatherv(terms.data(), bytes, MPI_BYTE, all.data(), counts.data(), at.data(), MPI_BYTE, 0, comm);
-  std::sort(all.begin(), all.end());
+  std::vector<std::vector<IdTerm>> outgoing(size);
+  outgoing[0] = terms;
+  std::vector<IdTerm> all = parallel::exchange_items(outgoing, comm);
+  std::sort(all.begin(), all.end(), [](const IdTerm& a, const IdTerm& b) { return a.id < b.id; });
   double sum = 0.0;
-  for (const auto& term : all) sum += term.second;
+  for (const IdTerm& term : all) sum += term.value;
   MPI_Bcast(&sum, 1, MPI_DOUBLE, 0, comm);
   return sum;
 }
@@ -306,7 +307,7 @@ void FemDomain::apply_initial_conditions(const deck::Model& model) {
         if (node_body[n] == init.body && in_region(init.region, &x0[3 * n]))
           for (int c = 0; c < 3; ++c) v[3 * n + c] = (*init.velocity)[c];
     if (!init.internal_energy) continue;
-    std::vector<std::pair<std::uint64_t, double>> inside;  // (element id, mass)
+    std::vector<IdTerm> inside;  // (element id, mass)
     const auto id = elements_.id();
     for (std::size_t i = 0; i < elements_.n_owned; ++i)
       if (element_body[i] == init.body && in_region(init.region, &centroid[3 * i])) inside.push_back({id[i], mass[i]});

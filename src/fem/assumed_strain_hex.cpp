@@ -146,7 +146,7 @@ ElementOutcome calc_assumed_strain_hex(const ElementStep& step, const ElementArr
   add_stress_forces(B, sigma, 1.0, out.force);
   calc_hourglass_shape(step.x, B, volume, shape);
   add_hourglass_forces(shape, Q, out.force);
-  out.hourglass_work = add_hourglass_control(step, B, volume, density, c, last_stiffness_scale(fem, a, e), L0,
+  out.hourglass_work = add_hourglass_control(step, shape, volume, density, c, last_stiffness_scale(fem, a, e), L0,
                                              a.hourglass_stress + 12 * e, out.force);
 
   out.failed = all_failed;

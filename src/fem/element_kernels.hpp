@@ -8,6 +8,7 @@
 #include "hvi/deck/model.hpp"
 #include "hvi/fem/element_set.hpp"
 #include "hvi/fem/hex_geometry.hpp"
+#include "hvi/fem/hex_hourglass.hpp"
 #include "hvi/material/material_point.hpp"
 
 namespace hvi::fem {
@@ -52,10 +53,11 @@ double advance_material_point(const ElementArrays& a, std::size_t k, const Eleme
                               double new_density, double q_mid, double length, double lighting_time);
 
 // Adds the Flanagan-Belytschko hourglass forces of step.settings (viscous or stiffness form) on the
-// configuration (step.x, B, volume) to force; `stored` holds the element's 12 generalised forces Q,
-// previous_stiffness the stiffness scale of its last step, L the step's velocity gradient (spin).
+// configuration step.x, whose hourglass shape vectors and volume the caller gives, to force;
+// `stored` holds the element's 12 generalised forces Q, previous_stiffness the stiffness scale of
+// its last step, L the step's velocity gradient (spin).
 // Returns the work done on the control over the step (one_point_hex.cpp).
-double add_hourglass_control(const ElementStep& step, const HexVectors& B, double volume, double density,
+double add_hourglass_control(const ElementStep& step, const HourglassShape& shape, double volume, double density,
                              double sound_speed, double previous_stiffness, const double* L, double* stored,
                              HexVectors& force);
 

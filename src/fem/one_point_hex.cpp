@@ -9,7 +9,7 @@
 
 namespace hvi::fem {
 
-// The hourglass forces for velocities v on configuration (x, B, V) and the work done on the
+// The hourglass forces for velocities v on configuration (x, shape, V) and the work done on the
 // hourglass control over the step. Both forms keep their last generalised forces Q (`stored`): the
 // work is the trapezoid (Q^{n-1} + Q^n)/2 . g dt, which is what the leapfrog's kinetic energy loses
 // to forces applied at t^{n-1} and t^n (second order; Q^n . g dt alone would be first order for the
@@ -17,13 +17,11 @@ namespace hvi::fem {
 // exactly the change of the stored energy Q^2 / (2 a_s) while a_s is constant; previous_stiffness
 // is a_s of the last step, which scales the carried Q when the stiffness falls, and L (the step's
 // velocity gradient) turns the carried Q with the element's spin first (hex_hourglass.hpp).
-double add_hourglass_control(const ElementStep& step, const HexVectors& B, double volume, double density,
+double add_hourglass_control(const ElementStep& step, const HourglassShape& shape, double volume, double density,
                              double sound_speed, double previous_stiffness, const double* L, double* stored,
                              HexVectors& force) {
   const double coefficient = step.settings.hourglass_coefficient;
   if (coefficient == 0.0) return 0.0;
-  HourglassShape shape;
-  calc_hourglass_shape(step.x, B, volume, shape);
   double g[kHourglassComponents], Q[kHourglassComponents];
   calc_hourglass_rates(shape, step.v, g);
   if (step.settings.hourglass == deck::HourglassKind::Viscous) {
@@ -82,8 +80,12 @@ ElementOutcome calc_one_point_hex(const ElementStep& step, const ElementArrays& 
   const double sigma[6] = {s[0] - p, s[1] - p, s[2] - p, s[3], s[4], s[5]};
   for (int I = 0; I < 8; ++I) out.force.x[I] = out.force.y[I] = out.force.z[I] = 0.0;
   add_stress_forces(B, sigma, 1.0, out.force);
-  out.hourglass_work = add_hourglass_control(step, B, volume, density, c, last_stiffness_scale(fem, a, e), L,
-                                             a.hourglass_stress + 12 * e, out.force);
+  if (fem.hourglass_coefficient != 0.0) {
+    HourglassShape shape;
+    calc_hourglass_shape(step.x, B, volume, shape);
+    out.hourglass_work = add_hourglass_control(step, shape, volume, density, c, last_stiffness_scale(fem, a, e), L,
+                                               a.hourglass_stress + 12 * e, out.force);
+  }
 
   out.failed = a.failed[k] != 0;
   out.plastic_strain = a.plastic_strain[k];

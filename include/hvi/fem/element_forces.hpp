@@ -77,5 +77,4 @@ struct ElementForceResult {
 ElementForceResult calc_forces_for_elements(const ElementForceInput& in, ElementSet& elements,
                                             std::span<double> node_force);
 
-
 }  // namespace hvi::fem
