@@ -10,7 +10,7 @@ namespace hvi::driver {
 void FemDomain::compute_element_forces(double dt_prev, double time) {
   const fem::NodeColumns& col = nodes_.col;
   halo_.bcast(nodes_.table, {col.position, col.velocity});
-  auto force = nodes_.f64(col.force), contact = nodes_.f64(col.contact_force);
+  auto force = nodes_.f64(col.force), contact = nodes_.f64(col.coupling_force);
   std::fill(force.begin(), force.end(), 0.0);
   std::fill(contact.begin(), contact.end(), 0.0);
   fem::ElementForceInput in;
@@ -85,44 +85,28 @@ std::vector<std::int64_t> FemDomain::book_newly_eroded() {
   return ids;
 }
 
-void FemDomain::kick(double first, double second, bool final, FemKickSums& sums) {
-  // The same two half kicks and constraint impulses as the particles' (Simulation::kick).
+PointSet FemDomain::node_points() {
   const fem::NodeColumns& col = nodes_.col;
   const std::size_t n = nodes_.n_owned;
-  const auto mass = nodes_.f64(col.mass), force = nodes_.f64(col.force), fixed_v = nodes_.f64(col.fix_velocity);
-  const auto contact = nodes_.f64(col.contact_force);
-  const auto mask = nodes_.u8(col.fix_mask);
-  auto v = nodes_.f64(col.velocity);
-  const auto node_body = nodes_.i32(col.body);
   velocity_at_step_.resize(3 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double m = mass[i];
-    double kinetic = 0.0;
-    for (int c = 0; c < 3; ++c) {
-      const double fc = contact[3 * i + c];
-      const double a = (force[3 * i + c] + fc + (wall_force_.empty() ? 0.0 : wall_force_[3 * i + c])) / m;
-      const double v_old = v[3 * i + c];
-      double v_step = v_old + first * a;
-      double v_new = v_step + second * a;
-      if (mask[i] & (1u << c)) {
-        const double v_set = fixed_v[3 * i + c];
-        sums.constraint_work_to_step += m * (v_set - v_step) * 0.5 * (v_old + v_set);
-        sums.constraint_work_after_step -= m * second * a * v_set;
-        v_step = v_new = v_set;
-      }
-      // The contact force's work over each half kick, at the velocities the node really has (on a
-      // fixed component the constraint's impulse books the rest, as for the element force).
-      sums.contact_work_to_step += fc * first * 0.5 * (v_old + v_step);
-      sums.contact_work_after_step += fc * second * 0.5 * (v_step + v_new);
-      velocity_at_step_[3 * i + c] = v_step;
-      kinetic += 0.5 * m * v_step * v_step;
-      sums.momentum[c] += m * v_step;
-      if (!final) v[3 * i + c] = v_new;
-    }
-    sums.kinetic += kinetic;
-    sums.body[3 * node_body[i]] += kinetic;
-    sums.mass += m;
-  }
+  PointSet p;
+  p.n = n;
+  p.position = nodes_.f64(col.position);
+  p.velocity = nodes_.f64(col.velocity);
+  p.velocity_at_step = velocity_at_step_;
+  p.mass = nodes_.f64(col.mass);
+  p.tied_mass = nodes_.f64(col.tied_mass);
+  p.tied_body = nodes_.i32(col.tied_body);
+  p.force = nodes_.f64(col.force);
+  p.wall_force = wall_force_;
+  p.coupling_force = nodes_.f64(col.coupling_force);
+  p.fix_mask = nodes_.u8(col.fix_mask);
+  p.fix_velocity = nodes_.f64(col.fix_velocity);
+  p.body = nodes_.i32(col.body);
+  return p;
+}
+
+void FemDomain::add_element_sums(StepSums& sums) const {
   // Element energies at t^n: the pass has brought them there. An eroded element keeps its last
   // internal energy (and its mass stays on its nodes): booked apart, so the total stays whole.
   const auto emass = elements_.f64(elements_.col.mass), e = elements_.f64(elements_.col.internal_energy);
@@ -140,41 +124,13 @@ void FemDomain::kick(double first, double second, bool final, FemKickSums& sums)
         if (eroded[i] & (1u << bit)) sums.eroded_by_reason[bit] += 1.0;
     } else {
       sums.internal += me;
-      sums.body[3 * element_body[i] + 1] += me;
+      sums.body[element_body[i]].internal += me;
     }
   }
   sums.hourglass_work += hourglass_work_;
-  for (std::size_t b = 0; b < body_hourglass_work_.size(); ++b) sums.body[3 * b + 2] += body_hourglass_work_[b];
-}
-
-bool FemDomain::drift(double dt) {
-  auto x = nodes_.f64(nodes_.col.position);
-  const auto v = nodes_.f64(nodes_.col.velocity);
-  bool finite = true;
-  for (std::size_t k = 0; k < 3 * nodes_.n_owned; ++k) {
-    x[k] += dt * v[k];
-    finite &= std::isfinite(x[k]);
-  }
-  return finite;
+  for (std::size_t b = 0; b < body_hourglass_work_.size(); ++b) sums.body[b].hourglass_work += body_hourglass_work_[b];
 }
 
 double FemDomain::time_step() const { return cfl_ * element_time_step_; }
-
-void FemDomain::add_body_sums(std::span<double> sums, int stride, int momentum_at, int mass_at) const {
-  const auto mass = nodes_.f64(nodes_.col.mass);
-  const auto body = nodes_.i32(nodes_.col.body);
-  for (std::size_t i = 0; i < nodes_.n_owned; ++i) {
-    double* s = &sums[static_cast<std::size_t>(stride) * body[i]];
-    for (int c = 0; c < 3; ++c) s[momentum_at + c] += mass[i] * velocity_at_step_[3 * i + c];
-    s[mass_at] += mass[i];
-  }
-}
-
-void FemDomain::add_body_contact_forces(std::span<double> sums, int stride, int force_at) const {
-  const auto force = nodes_.f64(nodes_.col.contact_force);
-  const auto body = nodes_.i32(nodes_.col.body);
-  for (std::size_t i = 0; i < nodes_.n_owned; ++i)
-    for (int c = 0; c < 3; ++c) sums[static_cast<std::size_t>(stride) * body[i] + force_at + c] += force[3 * i + c];
-}
 
 }  // namespace hvi::driver

@@ -191,7 +191,7 @@ void FemDomain::set_contact_forces(std::span<const NodeContactTerm> terms) {
   std::sort(mine.begin(), mine.end(), [](const NodeContactTerm& a, const NodeContactTerm& b) {
     return a.row != b.row ? a.row < b.row : a.key < b.key;
   });
-  auto force = nodes_.f64(nodes_.col.contact_force);
+  auto force = nodes_.f64(nodes_.col.coupling_force);
   std::fill(force.begin(), force.end(), 0.0);
   for (const NodeContactTerm& t : mine)
     for (int c = 0; c < 3; ++c) force[3 * t.row + c] += t.force[c];

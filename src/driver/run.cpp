@@ -90,6 +90,8 @@ std::vector<std::string> history_columns(const deck::Model& model) {
     columns.push_back("internal_energy_" + body.name);
     if (body.method == deck::Method::Fem) columns.push_back("hourglass_energy_" + body.name);
   }
+  // Last, so that the columns before them keep their places: angular momentum about the origin.
+  for (const char* axis : {"_x", "_y", "_z"}) columns.push_back(std::string("angular_momentum") + axis);
   return columns;
 }
 
@@ -112,6 +114,7 @@ std::vector<double> history_row(const Simulation& sim) {
     row.push_back(t.body_internal[b]);
     if (bodies[b].method == deck::Method::Fem) row.push_back(t.body_hourglass[b]);
   }
+  row.insert(row.end(), t.angular_momentum.begin(), t.angular_momentum.end());
   return row;
 }
 
@@ -338,7 +341,7 @@ void run(const RunOptions& options, MPI_Comm comm) {
 
   Progress progress(model, sim.clock());
   const std::int64_t first_step = sim.clock().step;
-  const double first_dt = sim.clock().dt;
+  double first_dt = 0.0;  // the run's (or restart's) first decided step
   bool inversion_reported = false;
   const auto finished = [&]() {
     const Clock& c = sim.clock();
@@ -350,6 +353,8 @@ void run(const RunOptions& options, MPI_Comm comm) {
       const Clock& clock = sim.clock();
       if (clock.step > first_step && (last || schedule.checkpoint_due(clock.time, model.checkpoint)))
         outputs.write_checkpoint(sim, digest);
+      sim.compute_forces();  // decides dt^{n+1/2}
+      if (clock.step == first_step) first_dt = clock.dt;
       if (model.run.dt_min > 0.0 && clock.dt < model.run.dt_min && !last)
         throw NumericalError("time step " + format_seconds(clock.dt) + " fell below dt_min = " +
                              format_seconds(model.run.dt_min) + " at step " + std::to_string(clock.step));
@@ -357,7 +362,6 @@ void run(const RunOptions& options, MPI_Comm comm) {
         throw NumericalError("time step " + format_seconds(clock.dt) + " fell below dt_min_ratio = " +
                              std::to_string(model.run.dt_min_ratio) + " times the first step " +
                              format_seconds(first_dt) + " at step " + std::to_string(clock.step));
-      sim.compute_forces();
       sim.kick(last);
       // Inversion is not physics: it says the mesh cannot follow the deformation, and the mass of
       // what it erodes leaves the fight. Said once, when it first happens (the totals are global,

@@ -120,7 +120,6 @@ void Simulation::compute_forces_total_lagrangian() {
                                  {viscous_acceleration, p.f64(col.heating_rate), p.f64(col.signal_rate)});
   auto acceleration = p.f64(col.acceleration);
   for (std::size_t k = 0; k < 3 * p.n_owned; ++k) acceleration[k] += viscous_acceleration[k];
-  calc_wall_forces();
 }
 
 void Simulation::update_materials_total_lagrangian() {

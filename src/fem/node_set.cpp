@@ -21,9 +21,13 @@ NodeSet::NodeSet() {
   // Its elastic tangential displacement against the face it touches (friction; node_to_segment.hpp).
   col.contact_stick = state("contact_stick", FieldType::F64, 3);
   col.force = table.add_column("force", FieldType::F64, 3, kScratch);
-  // Penalty contact forces on the node (contact/node_to_segment.hpp), summed onto the owner like
-  // `force` but kept apart, for the contact energy.
-  col.contact_force = table.add_column("contact_force", FieldType::F64, 3, kScratch);
+  // Penalty contact forces on the node (contact/node_to_segment.hpp) and the forces of the particles
+  // tied to it, summed onto the owner like `force` but kept apart, for the contact energy.
+  col.coupling_force = table.add_column("coupling_force", FieldType::F64, 3, kScratch);
+  // The share of the tied particles' mass the node carries (clamped shape-function weights), and
+  // the body of those particles (-1: none), from the coupling phase.
+  col.tied_mass = table.add_column("tied_mass", FieldType::F64, 1, kScratch);
+  col.tied_body = table.add_column("tied_body", FieldType::I32, 1, kScratch);
   // How many exposed faces of this rank's elements hold the node (summed onto the owner: > 0 on
   // the contact surface).
   col.surface_faces = table.add_column("surface_faces", FieldType::F64, 1, kScratch);

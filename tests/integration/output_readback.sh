@@ -13,9 +13,10 @@
 #     file's time attribute; every DataItem names an existing dataset with the declared dimensions
 #     and a matching number type; every particle dataset is shown; every output_*.h5 is referenced;
 #   - history.csv: the OUTPUT.md columns in order, then external_work, energy_error, mass and the
-#     body's contact_force_<body>, velocity_<body>_x/y/z, then kinetic_/internal_energy_<body>; steps
-#     increasing from 0 to 20; the last row's mass, momentum and kinetic energy equal those summed
-#     from the last output file (same state, two files).
+#     body's contact_force_<body>, velocity_<body>_x/y/z, then kinetic_/internal_energy_<body>, then
+#     angular_momentum_x/y/z; steps increasing from 0 to 20; the last row's mass, momentum, angular
+#     momentum and kinetic energy equal those summed from the last output file (same state, two
+#     files).
 # If ParaView's pvpython is installed, it opens output.xdmf headless and checks the number of time
 # steps, points and vertex cells per step, the arrays and the id range; otherwise that check is
 # reported as skipped.
@@ -85,7 +86,8 @@ HISTORY = ["time", "step", "dt", "kinetic_energy", "internal_energy", "contact_e
            "momentum_x", "momentum_y", "momentum_z"]
 # elastic_bar has no walls (no wall_force_<i>) and one body, "bar": its contact force and velocity.
 HISTORY_EXTRA = ["external_work", "energy_error", "mass", "contact_force_bar", "velocity_bar_x", "velocity_bar_y",
-                 "velocity_bar_z", "kinetic_energy_bar", "internal_energy_bar"]
+                 "velocity_bar_z", "kinetic_energy_bar", "internal_energy_bar", "angular_momentum_x",
+                 "angular_momentum_y", "angular_momentum_z"]
 
 files = sorted(os.path.basename(p) for p in glob.glob(os.path.join(out, "output_*.h5")))
 check(files == ["output_000000.h5", "output_000001.h5"],
@@ -144,7 +146,7 @@ for name in files:
         if name == files[-1]:
             check(step == steps, f"{where}: the last output is at step {step}, expected {steps}")
             if all(k in group for k in ("mass", "velocity")):
-                last_state = (group["mass"][()], group["velocity"][()])
+                last_state = (group["mass"][()], group["velocity"][()], group["position"][()])
 
 ordered = [times[f] for f in files if f in times]
 check(all(a < b for a, b in zip(ordered, ordered[1:])), f"output times are not increasing: {ordered}")
@@ -253,7 +255,7 @@ if values:
     check(column["step"][0] == 0 and column["time"][0] == 0.0, "history.csv: the first row is not t = 0, step 0")
     check(column["step"][-1] == steps, f"history.csv: the last row is at step {column['step'][-1]:g}, expected {steps}")
     if last_state is not None:
-        mass, velocity = last_state
+        mass, velocity, position = last_state
         last = {name: column[name][-1] for name in header}
 
         def close(a, b):
@@ -265,6 +267,11 @@ if values:
         for c, axis in enumerate("xyz"):
             check(close(last[f"momentum_{axis}"], float(momentum[c])),
                   f"history.csv momentum_{axis} {last[f'momentum_{axis}']} != {momentum[c]} from {files[-1]}")
+        angular = (mass[:, None] * np.cross(position, velocity)).sum(axis=0)
+        scale = float(np.abs(mass[:, None] * position).sum() * np.abs(velocity).max())
+        for c, axis in enumerate("xyz"):
+            check(math.isclose(last[f"angular_momentum_{axis}"], float(angular[c]), rel_tol=1e-8, abs_tol=1e-12 * scale),
+                  f"history.csv angular_momentum_{axis} {last[f'angular_momentum_{axis}']} != {angular[c]} from {files[-1]}")
         check(close(last["kinetic_energy"], kinetic),
               f"history.csv kinetic_energy {last['kinetic_energy']} != {kinetic} from {files[-1]}")
 

@@ -7,9 +7,10 @@
 // belongs to the lowest rank among its elements' ranks; each rank holds ghost copies of the nodes of
 // its elements that it does not own. Element rows are owned rows only; node rows are owned first,
 // then ghosts, and the element connectivity holds node rows of this rank.
-// Assembly (DESIGN.md "One time step"): owner -> ghost broadcast of x^n, v^{n-1/2}; the element pass
-// on owned elements adds forces to owned and ghost node rows; the ghost rows are summed onto their
-// owners (PetscSF Reduce SUM). The lumped masses are assembled the same way once, at setup.
+// Assembly (docs/design.md "One coupled step"): owner -> ghost broadcast of x^n, v^{n-1/2}; the
+// element pass on owned elements adds forces to owned and ghost node rows, which are summed onto
+// their owners in element id order (parallel/corner_sum_plan.hpp), the same bits on any partition.
+// The lumped masses are assembled the same way once, at setup.
 #include <mpi.h>
 
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "hvi/contact/node_to_segment.hpp"
 #include "hvi/contact/walls.hpp"
 #include "hvi/deck/model.hpp"
+#include "hvi/driver/point_integrator.hpp"
 #include "hvi/fem/element_set.hpp"
 #include "hvi/fem/node_set.hpp"
 #include "hvi/material/material_model.hpp"
@@ -29,26 +31,9 @@
 
 namespace hvi::driver {
 
-// This rank's part of the energies and momentum of the mesh at t^n (the caller reduces them).
-struct FemKickSums {
-  double kinetic = 0.0;
-  double internal = 0.0;              // sum m e over the active elements
-  double constraint_work_to_step = 0.0, constraint_work_after_step = 0.0;
-  double contact_work_to_step = 0.0, contact_work_after_step = 0.0;  // done by the penalty contact forces
-  double momentum[3] = {0, 0, 0};
-  double mass = 0.0;                  // of the owned nodes: the whole mesh mass, eroded elements included
-  double hourglass_work = 0.0;        // done on the hourglass control by the last element pass
-  double eroded_mass = 0.0;           // mass of the eroded elements (it stays on their nodes)
-  double eroded_energy = 0.0;         // sum m e over the eroded elements: frozen when they eroded
-  double eroded_count = 0.0;          // eroded elements, and those with each reason bit (ErosionBits
-  double eroded_by_reason[4] = {0, 0, 0, 0};  // in bit order: inverted, failed, plastic strain, time step)
-  // Per body index, three each: kinetic energy of its nodes, internal energy of its active elements,
-  // the hourglass work of its elements in the last pass (added to, sized by the caller).
-  std::span<double> body;
-};
-
-// One term of a node's contact force: the node's row here (owned or ghost), its place in the node's
-// sum (the slave_key of the contact, segment_contact.hpp) and the force.
+// One term of a node's coupling force (contact or tie): the node's row here (owned or ghost), its
+// place in the node's sum (the slave_key of the contact, segment_contact.hpp, or the tie's key) and
+// the force.
 struct NodeContactTerm {
   std::int64_t row = 0;
   std::int64_t key = 0;
@@ -88,23 +73,18 @@ class FemDomain {
   // of its body's spacing and contact radius 0: a node touches a wall when it crosses it, so a body
   // meshed against a wall starts in contact without force). They act in the next kick.
   contact::WallResult calc_wall_forces(std::span<const double> wave_modulus, double dt_kick);
-  // Half kicks of the owned nodes as in Simulation::kick (constraints included); adds this rank's
-  // sums at t^n. final: only the first half, nothing is advanced.
-  void kick(double first, double second, bool final, FemKickSums& sums);
-  // x^{n+1} = x^n + dt v^{n+1/2} for the owned nodes; false when a position is not finite.
-  bool drift(double dt);
+  // The owned nodes as a point set of the integrator (point_integrator.hpp): lumped mass, element
+  // force, wall and coupling forces, constraints; v^n goes to velocity_at_step().
+  PointSet node_points();
+  // The elements' part of the ledger at t^n: internal energies of the active elements, the eroded
+  // elements' mass, energy and counts, the hourglass work of the last pass (per body too).
+  void add_element_sums(StepSums& sums) const;
   // This rank's stable step: cfl times the smallest element step (3.2.17) of the last pass, or of
-  // the initial state before the first one.
+  // the initial state before the first one (then a tenth of the rest-state step).
   double time_step() const;
   // cfl times the smallest element step at rest (3.2.16) of the initial mesh: what the first
   // steps grow to when nothing is compressed (hvi check's estimate).
   double rest_time_step() const { return cfl_ * rest_time_step_; }
-
-  // Per deck body b: adds the momentum and mass of its owned nodes at t^n to
-  // sums[stride b + momentum_at + c] and sums[stride b + mass_at].
-  void add_body_sums(std::span<double> sums, int stride, int momentum_at, int mass_at) const;
-  // Adds the segment contact forces on its owned nodes to sums[stride b + force_at + c].
-  void add_body_contact_forces(std::span<double> sums, int stride, int force_at) const;
 
   // Per owned node: 1 when it belongs to an active (not eroded) element on any rank, 0 for the
   // free nodes that erosion left behind. Collective.

@@ -1,12 +1,15 @@
 #pragma once
-// The explicit time loop of one run (thesis 3.2.11, central differences; DESIGN.md "One time step").
-// State at the start of step n: positions x^n, half-step velocities v^{n-1/2}, material state of
-// t^{n-1}, the previous step dt^{n-1/2} and the current one dt^{n+1/2}. A step is three phases:
-//   compute_forces(): neighbour lists / halos, L^{n-1/2}, material update to t^n, accelerations a^n;
+// The explicit time loop of one run (thesis 3.2.11, central differences; docs/design.md "One coupled
+// step"). State at the start of step n: positions x^n, half-step velocities v^{n-1/2}, material
+// state of t^{n-1} and the previous step dt^{n-1/2}. Particles and FE nodes are two point sets of one
+// integrator (point_integrator.hpp). A step is three phases:
+//   compute_forces(): the pass at t^n: neighbour lists / halos, L^{n-1/2}, material update to t^n,
+//                     SPH accelerations and element forces; then the coupling phase (walls,
+//                     contact); then the one decision of dt^{n+1/2} from all of it (time_step.hpp);
 //   kick():           v^{n+1/2} = v^{n-1/2} + (dt^{n-1/2} + dt^{n+1/2})/2 a^n in two half kicks
-//                     (v^n in between), constraints, the energies and momentum at t^n (history and
-//                     field outputs are taken here);
-//   drift():          x^{n+1} = x^n + dt^{n+1/2} v^{n+1/2}, the next time step, t^{n+1}.
+//                     (v^n in between), constraints, the ledger at t^n (history and field outputs
+//                     are taken here);
+//   drift():          x^{n+1} = x^n + dt^{n+1/2} v^{n+1/2}, t^{n+1}.
 // The loop that schedules outputs and checkpoints around these phases is in run.hpp.
 #include <mpi.h>
 
@@ -18,7 +21,10 @@
 #include "hvi/contact/walls.hpp"
 #include "hvi/deck/model.hpp"
 #include "hvi/driver/fem_domain.hpp"
+#include "hvi/driver/point_integrator.hpp"
 #include "hvi/driver/segment_contact.hpp"
+#include "hvi/driver/step_sums.hpp"
+#include "hvi/driver/time_step.hpp"
 #include "hvi/material/material_model.hpp"
 #include "hvi/parallel/decomposition.hpp"
 #include "hvi/sph/neighbour_list.hpp"
@@ -30,7 +36,9 @@ struct Clock {
   double time = 0.0;
   std::int64_t step = 0;
   double dt_prev = 0.0;  // dt^{n-1/2}: the step that led to t^n (0 before the first step)
-  double dt = 0.0;       // dt^{n+1/2}: the step from t^n to t^{n+1}
+  // dt^{n+1/2}: the step from t^n to t^{n+1}, decided by compute_forces(); before the first
+  // decision, the estimate of the initial state (the first step's bound).
+  double dt = 0.0;
 };
 
 // Energy bookkeeping that survives restarts.
@@ -41,8 +49,12 @@ struct EnergyLedger {
                                // the contact energy: stored in the springs plus damped)
   double contact_time_step = 0.0;  // dt_c of the segment contact (segment_contact.hpp)
   double initial_total = 0.0;  // total energy at t = 0
-  double scale = 0.0;          // largest of |E_0|, KE, IE, |W| seen: normalises the energy error
+  // Normalises the energy error: the largest of |E_0|, KE, |IE|, |W|, the hourglass energy and the
+  // energy the run is about to receive (prescribed velocities) seen so far, and never below an
+  // absolute floor (energy_floor), so that a model at rest does not divide round-off by round-off.
+  double scale = 0.0;
   std::vector<double> body_hourglass;  // hourglass_energy per body index (its sum is the total)
+  double tie_work = 0.0;       // time integral of StepSums::tie_power_mismatch (ties: should stay ~0)
 };
 
 struct ErodedElements {
@@ -60,8 +72,10 @@ struct Totals {
   // inverted, failed, plastic strain, time step; an element can have more than one).
   ErodedElements eroded_elements;
   std::array<double, 3> momentum{0, 0, 0};
+  std::array<double, 3> angular_momentum{0, 0, 0};  // about the origin
   double mass = 0.0;
   double energy_error = 0.0;   // (total - initial_total) / scale
+  double tie_work = 0.0;       // EnergyLedger::tie_work at t^n
   std::vector<double> wall_force;  // per [[wall]], N
   // Per enabled contact pair (SegmentContact::pairs()): the force on its first body from its
   // second (N), at t^n.
@@ -69,6 +83,7 @@ struct Totals {
   // Per body index (LS-DYNA's matsum): kinetic energy, internal energy (of active elements) and
   // hourglass energy; each sums to its total above.
   std::vector<double> body_kinetic, body_internal, body_hourglass;
+  std::vector<BodySums> bodies;  // the ledger's per-body sums at t^n
 };
 
 // Per body at t^n (history.csv, metrics.csv).
@@ -108,7 +123,7 @@ class Simulation {
   // Synchronised velocity v^n of the owned rows, valid after kick() ([3 n_owned]).
   const std::vector<double>& velocity_at_step() const { return velocity_at_step_; }
 
-  // One entry per deck body; valid after kick(). Collective.
+  // One entry per deck body; valid after kick().
   std::vector<BodyTotals> body_totals() const;
 
   // The ghosts of the owned rows (owned rows first, then ghosts, as in particles()). Every particle
@@ -119,9 +134,9 @@ class Simulation {
   // The enabled contact pairs (empty without segment contact).
   std::vector<deck::ContactPair> contact_pairs() const;
 
-  // Estimated stable time step of the current state (no relative motion), over all ranks: the first
-  // step of a run (FE: a tenth of the rest-state limit), or with at_rest the step the elements' limit
-  // allows at rest.
+  // Estimated stable time step of the current state (no relative motion), over all ranks: the
+  // bound on the first step of a run (FE: a tenth of the rest-state limit), or with at_rest the step
+  // the elements' limit allows at rest (hvi check). Not the decision (time_step.hpp).
   double estimate_time_step(bool at_rest = false) const;
 
  private:
@@ -141,10 +156,22 @@ class Simulation {
   // Throws NumericalError on every rank when any rank's update was not sound.
   void check_material_state(bool sound) const;
   void update_pair_activity();
+  // The coupling phase (coupling.cpp): walls, then penalty contact of FE surface nodes and SPH
+  // particles with FE segments (segment_contact.hpp). Fills the coupling forces and the
+  // coupling's stiffest frequency.
+  void couple();
   void calc_wall_forces();
-  // Penalty contact of FE surface nodes and SPH particles with FE segments (segment_contact.hpp).
   void calc_segment_contact_forces();
-  double calc_time_step() const;
+  // The limits this rank's pass at t^n puts on dt^{n+1/2}, then the decision (time_step.hpp).
+  void decide_time_step();
+  double calc_time_step_for_particles() const;
+  // The longest kick the coming step can have: its forces' caps (friction) must hold over it.
+  double longest_kick() const { return 0.5 * (clock_.dt_prev + step_bound(clock_.dt_prev, clock_.dt)); }
+  // The point sets of the integrator (point_integrator.hpp).
+  PointSet particle_points();
+  // The energy floor of the error's scale (EnergyLedger::scale) and the energy prescribed
+  // velocities will give (both from the initial model).
+  void find_energy_scales();
 
   deck::Model model_;
   MPI_Comm comm_;
@@ -166,10 +193,12 @@ class Simulation {
   Clock clock_;
   EnergyLedger ledger_;
   Totals totals_;
+  double energy_floor_ = 0.0;     // kEnergyFloorFraction x sum m c0^2 over the model
+  double prescribed_energy_ = 0.0;  // sum 1/2 m v_set^2 over the prescribed velocity components
   contact::WallResult wall_;
   std::vector<double> wall_force_;      // [3 n_owned]
   std::unique_ptr<SegmentContact> contact_;  // null without an enabled pair with an FE body
-  std::vector<double> contact_force_;   // [3 n_owned] on the particles; empty without contact
+  std::vector<double> coupling_force_;  // [3 n_owned] on the particles: contact, from the coupling phase
   // Scratch of calc_segment_contact_forces.
   std::vector<contact::Slave> slaves_;
   std::vector<double> slave_depth_, slave_stick_;

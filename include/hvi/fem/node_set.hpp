@@ -1,6 +1,6 @@
 #pragma once
 // The nodes of the hexahedral elements: one FieldTable row per node, owned rows [0, n_owned) first,
-// then ghost copies of the nodes of owned elements that another rank owns (DESIGN.md "Data",
+// then ghost copies of the nodes of owned elements that another rank owns (docs/design.md "Data",
 // "Parallel design"). Nodes are integrated like particles (central difference, thesis 3.2.11):
 // x^n and v^{n-1/2} are the state, the lumped mass (3.2.12) and the force of the last element pass
 // give the acceleration.
@@ -16,9 +16,10 @@ struct NodeColumns {
   // State (persistent: migrates with the row, delivered to ghosts, checkpointed)
   int id, body, material, fix_mask;
   int position, velocity, initial_position, fix_velocity, mass, contact_depth, contact_stick;
-  // Per-step scratch: the internal force of the element pass and the contact force, summed onto the
-  // owner; the count of exposed faces at the node
-  int force, contact_force, surface_faces;
+  // Per-step scratch: the internal force of the element pass and the coupling force (contact and
+  // ties), summed onto the owner; the mass of the particles tied to the node and their body; the
+  // count of exposed faces at the node
+  int force, coupling_force, tied_mass, tied_body, surface_faces;
   // The node's row in field outputs (set once by the driver: the distribution never changes)
   int file_row;
 };

@@ -1,0 +1,198 @@
+// Simulation: the SPH pass of a step (simulation.hpp): neighbour lists and halos, the velocity
+// gradient, the material update to t^n and the pair forces (thesis 3.3), and the limit the pass puts
+// on the next step.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "hvi/core/error.hpp"
+#include "hvi/core/timers.hpp"
+#include "hvi/driver/simulation.hpp"
+#include "hvi/material/material_point.hpp"
+#include "hvi/sph/pair_activity.hpp"
+#include "hvi/sph/particle_rates.hpp"
+
+namespace hvi::driver {
+
+void Simulation::compute_forces_for_particles() {
+  sph::ParticleSet& p = particles_;
+  const sph::ParticleColumns& col = p.col;
+  if (rebuild_needed_) {
+    ScopedPhase phase(Phase::Rebuild);
+    rebuild();
+  } else {
+    ScopedPhase phase(Phase::HaloExchange);
+    decomposition_.halo().bcast(p.table, {col.position, col.velocity});
+  }
+
+  update_pair_activity();
+  const sph::PairForm form = sph::pair_form(model_.sph);
+  sph::KinematicsInput kinematics;
+  kinematics.position = p.f64(col.position);
+  kinematics.velocity = p.f64(col.velocity);
+  kinematics.mass = p.f64(col.mass);
+  kinematics.smoothing_length = p.f64(col.smoothing_length);
+  kinematics.density = p.f64(col.density);
+  kinematics.n_owned = p.n_owned;
+  kinematics.list = &list_;
+  kinematics.pair_active = pair_active_;
+  gradient_scratch_.resize(15 * p.n_total());
+  {
+    ScopedPhase phase(Phase::VelocityGradient);
+    sph::calc_velocity_gradient_for_particles(model_.sph.kernel, form, kinematics,
+                                              {p.f64(col.velocity_gradient), p.f64(col.gradient_correction),
+                                               gradient_scratch_});
+  }
+  {
+    ScopedPhase phase(Phase::MaterialUpdate);
+    update_materials_for_particles();
+  }
+  {
+    ScopedPhase phase(Phase::HaloExchange);
+    decomposition_.halo().bcast(p.table,
+                                {col.density, col.smoothing_length, col.pair_stress, col.sound_speed, col.failed});
+  }
+  update_pair_activity();  // particles that failed in this update leave the force loop already
+
+  sph::ForceInput forces;
+  forces.kinematics = kinematics;
+  forces.kinematics.pair_active = pair_active_;
+  forces.sound_speed = p.f64(col.sound_speed);
+  forces.pair_stress = p.f64(col.pair_stress);
+  forces.viscosity = model_.sph.viscosity;
+  {
+    ScopedPhase phase(Phase::Forces);
+    sph::calc_forces_for_particles(model_.sph.kernel, form, forces,
+                                   {p.f64(col.acceleration), p.f64(col.heating_rate), p.f64(col.signal_rate)});
+  }
+}
+
+void Simulation::update_pair_activity() {
+  // Purely local: each rank decides for its own listed pairs from flags it has (ghost flags arrive
+  // with the halo), and the decision for a pair does not depend on which rank makes it.
+  sph::ParticleSet& p = particles_;
+  const auto failed = p.u8(p.col.failed);
+  const std::size_t failed_rows = static_cast<std::size_t>(std::count(failed.begin(), failed.end(), 1));
+  if (failed_rows == 0) {
+    pair_active_.clear();
+  } else {
+    sph::PairActivityInput in;
+    in.position = p.f64(p.col.position);
+    in.spacing = p.f64(p.col.spacing);
+    in.failed = failed;
+    in.n_owned = p.n_owned;
+    in.list = &list_;
+    in.visibility = model_.sph.failure_visibility;
+    sph::compute_pair_activity(in, pair_active_);
+  }
+}
+
+bool Simulation::update_material_of_particle(std::size_t i, const double* L, double rho_new) {
+  sph::ParticleSet& p = particles_;
+  const sph::ParticleColumns& col = p.col;
+  auto rho = p.f64(col.density), e = p.f64(col.internal_energy), pressure = p.f64(col.pressure);
+  auto s = p.f64(col.stress_dev), eps_p = p.f64(col.plastic_strain), eps_rate = p.f64(col.plastic_strain_rate);
+  auto T = p.f64(col.temperature), c = p.f64(col.sound_speed);
+  auto damage = p.f64(col.damage), plastic_work = p.f64(col.plastic_work), critical_work = p.f64(col.critical_work);
+  auto burn = p.f64(col.burn_fraction);
+  auto failed = p.u8(col.failed);
+
+  material::PointState st;
+  st.density = rho[i];
+  st.internal_energy = e[i];
+  st.pressure = pressure[i];
+  std::copy(&s[6 * i], &s[6 * i] + 6, st.stress_dev.begin());
+  st.plastic_strain = eps_p[i];
+  st.plastic_strain_rate = eps_rate[i];
+  st.temperature = T[i];
+  st.damage = {damage[i], plastic_work[i], critical_work[i]};
+  st.burn_fraction = burn[i];
+  st.failed = failed[i] != 0;
+  const material::PointContext context{clock_.time, p.f64(col.lighting_time)[i], p.f64(col.spacing)[i]};
+  c[i] = material::update_material_point(materials_[p.i32(col.material)[i]], L, clock_.dt_prev, rho_new, context, st);
+  rho[i] = st.density;
+  e[i] = st.internal_energy;
+  pressure[i] = st.pressure;
+  std::copy(st.stress_dev.begin(), st.stress_dev.end(), &s[6 * i]);
+  eps_p[i] = st.plastic_strain;
+  eps_rate[i] = st.plastic_strain_rate;
+  T[i] = st.temperature;
+  damage[i] = st.damage.damage;
+  plastic_work[i] = st.damage.plastic_work;
+  critical_work[i] = st.damage.critical_work;
+  burn[i] = st.burn_fraction;
+  const material::MaterialModel& model = materials_[p.i32(col.material)[i]];
+  if (!model.has_strength() && rho_new < model_.sph.vacuum_density_ratio * model.rho0) {
+    st.failed = true;
+    pressure[i] = 0.0;
+  }
+  failed[i] = st.failed ? 1 : 0;
+  return rho_new > 0.0 && std::isfinite(e[i]);
+}
+
+void Simulation::check_material_state(bool sound) const {
+  int local = sound ? 0 : 1, any = 0;
+  MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_LOR, comm_);
+  if (any)
+    throw NumericalError("non-positive or non-finite density/energy at step " + std::to_string(clock_.step) +
+                         " (t = " + std::to_string(clock_.time) + " s): the time step is too large or the "
+                         "model is unstable");
+}
+
+void Simulation::update_materials_for_particles() {
+  sph::ParticleSet& p = particles_;
+  const sph::ParticleColumns& col = p.col;
+  const double dt = clock_.dt_prev;
+  const auto L = p.f64(col.velocity_gradient);
+  const auto mat = p.i32(col.material);
+  const auto h0 = p.f64(col.initial_smoothing_length);
+  const auto B = p.f64(col.gradient_correction);
+  auto rho = p.f64(col.density), h = p.f64(col.smoothing_length), P = p.f64(col.pair_stress);
+  const auto s = p.f64(col.stress_dev), pressure = p.f64(col.pressure);
+  const sph::PairForm form = sph::pair_form(model_.sph);
+  const deck::SphSettings& sph = model_.sph;
+
+  bool sound = true;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    const double* Li = &L[9 * i];
+    const double div = Li[0] + Li[4] + Li[8];
+    // Continuity (3.3.13) drho/dt = -rho div v, integrated exactly for constant div v over the step
+    // (second order like the midpoint rule, and positive however fast the material expands).
+    const double rho_new = rho[i] * std::exp(-dt * div);
+    switch (sph.h_update) {
+      case deck::SmoothingUpdate::Divergence:  // (3.3.22) dh/dt = h div v / 3, integrated the same way
+        h[i] *= std::exp(dt * div / 3.0);
+        break;
+      case deck::SmoothingUpdate::Density:  // (3.3.21), with the exponent's sign as in Benz: h ~ rho^(-1/3)
+        h[i] = h0[i] * std::cbrt(materials_[mat[i]].rho0 / rho_new);
+        break;
+      case deck::SmoothingUpdate::Constant:
+        break;
+    }
+    h[i] = std::clamp(h[i], sph.h_min_ratio * h0[i], sph.h_max_ratio * h0[i]);
+    sound &= update_material_of_particle(i, Li, rho_new);
+    sph::calc_pair_stress(form, &s[6 * i], pressure[i], rho[i], &B[6 * i], &P[9 * i]);
+  }
+  check_material_state(sound);
+}
+
+double Simulation::calc_time_step_for_particles() const {
+  const sph::ParticleSet& p = particles_;
+  const auto h = p.f64(p.col.smoothing_length), c = p.f64(p.col.sound_speed), mu = p.f64(p.col.signal_rate);
+  const auto L = p.f64(p.col.velocity_gradient);
+  const double cfl = model_.effective_cfl();
+  double dt = std::numeric_limits<double>::max();
+  const auto failed = p.u8(p.col.failed);
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    // A failed particle is in no pair (its wall contacts have their own limit below).
+    if (failed[i]) continue;
+    dt = std::min(dt, particle_time_step(cfl, h[i], c[i], mu[i], model_.sph.viscosity));
+    // A particle's volume may change by at most about cfl per step: explosion products expanding
+    // into vacuum otherwise outrun the CFL condition of their (falling) sound speed.
+    const double div = std::abs(L[9 * i] + L[9 * i + 4] + L[9 * i + 8]);
+    if (div > 0.0) dt = std::min(dt, cfl / div);
+  }
+  return dt;
+}
+
+}  // namespace hvi::driver
