@@ -47,7 +47,7 @@ Model parse_deck(const std::string& path, const FileReader& read, const ParseOpt
   model.materials = parse_materials(deck, files);
   model.bodies = parse_bodies(deck, model.materials);
   model.walls = parse_walls(deck);
-  model.contacts = parse_contacts(deck, model.bodies);
+  model.contacts = parse_contacts(deck, model.bodies, model.materials, model.sph);
   model.boundaries = parse_boundaries(deck, model.bodies);
   model.initials = parse_initials(deck, model.bodies);
   model.detonations = parse_detonations(deck, model.bodies, model.materials);

@@ -56,7 +56,8 @@ std::vector<Body> parse_bodies(const TableReader& deck, const std::vector<Materi
 // ---------------------------------------------------------------- parse_conditions.cpp
 std::vector<Wall> parse_walls(const TableReader& deck);
 // The contact pairs: every pair of bodies of which one is FE, with [[contact]] entries applied.
-std::vector<ContactPair> parse_contacts(const TableReader& deck, const std::vector<Body>& bodies);
+std::vector<ContactPair> parse_contacts(const TableReader& deck, const std::vector<Body>& bodies,
+                                        const std::vector<Material>& materials, const SphSettings& sph);
 std::vector<Boundary> parse_boundaries(const TableReader& deck, const std::vector<Body>& bodies);
 std::vector<Initial> parse_initials(const TableReader& deck, const std::vector<Body>& bodies);
 // [[detonation]] entries: the body must be made of an explosive (a material with [explosive]).

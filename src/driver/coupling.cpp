@@ -30,7 +30,35 @@ void Simulation::couple() {
   calc_wall_forces();
   if (fem_ && !model_.walls.empty())
     add_wall_result(wall_, fem_->calc_wall_forces(wave_modulus_, longest_kick()));
+  if (!particle_pairs_.empty()) calc_particle_contact_forces();
   if (contact_) calc_segment_contact_forces();
+}
+
+void Simulation::calc_particle_contact_forces() {
+  const sph::ParticleSet& p = particles_;
+  contact::ParticleContactInput in;
+  in.position = p.f64(p.col.position);
+  in.velocity = p.f64(p.col.velocity);
+  in.mass = p.f64(p.col.mass);
+  in.spacing = p.f64(p.col.spacing);
+  in.smoothing_length = p.f64(p.col.smoothing_length);
+  in.body = p.i32(p.col.body);
+  in.material = p.i32(p.col.material);
+  in.failed = p.u8(p.col.failed);
+  in.wave_modulus = wave_modulus_;
+  in.n_owned = p.n_owned;
+  in.list = &contact_list_;
+  in.pair_of = particle_pair_of_;
+  in.bodies = static_cast<int>(model_.bodies.size());
+  in.pairs = particle_pairs_;
+  in.dt_kick = longest_kick();
+  particle_contact_force_.assign(3 * p.n_total(), 0.0);
+  if (contact_list_.offsets.size() != p.n_owned + 1) {  // no list yet: no SPH pass ran
+    particle_contact_ = {};
+    return;
+  }
+  particle_contact_ = contact::calc_particle_contact_forces(in, particle_contact_force_);
+  for (std::size_t k = 0; k < 3 * p.n_owned; ++k) coupling_force_[k] += particle_contact_force_[k];
 }
 
 void Simulation::calc_wall_forces() {

@@ -17,7 +17,7 @@ namespace hvi::driver {
 void FemDomain::setup_surface(const Topology& topology) {
   contact_body_.assign(model_.bodies.size(), 0);
   for (const deck::ContactPair& pair : model_.contacts)
-    if (pair.enabled) {
+    if (pair.segment_penalty()) {
       if (model_.bodies[pair.first].method == deck::Method::Fem) contact_body_[pair.first] = 1;
       if (model_.bodies[pair.second].method == deck::Method::Fem) contact_body_[pair.second] = 1;
     }

@@ -79,10 +79,10 @@ std::vector<std::string> history_columns(const deck::Model& model) {
     columns.push_back("contact_force_" + body.name);
     for (const char* axis : {"_x", "_y", "_z"}) columns.push_back("velocity_" + body.name + axis);
   }
-  // Segment contact, per enabled pair (pairs exist only with an FE body): |force on the first body
-  // from the second|; a self-contact pair (first = second): the sum of its hits' force magnitudes.
+  // Per penalty pair (segment and particle contact): |force on the first body from the second|; a
+  // self-contact pair (first = second): the sum of its hits' force magnitudes.
   for (const deck::ContactPair& pair : model.contacts)
-    if (pair.enabled)
+    if (pair.kind == deck::ContactKind::Penalty)
       columns.push_back("contact_force_" + model.bodies[pair.first].name + "_" + model.bodies[pair.second].name);
   // Energies per body (LS-DYNA's matsum): kinetic, internal, and for FE bodies the hourglass energy.
   for (const deck::Body& body : model.bodies) {
@@ -320,18 +320,7 @@ void run(const RunOptions& options, MPI_Comm comm) {
                             options.restart ? sim.clock().step : -1);
 
   log_info("hvi " + std::string(HVI_VERSION) + ": " + (model.title.empty() ? options.deck : model.title));
-  const auto number = [](double x) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", x);
-    return std::string(text);
-  };
-  for (const deck::ContactPair& pair : model.contacts)
-    log_info("contact " + model.bodies[pair.first].name +
-             (pair.first == pair.second ? " (self)" : " / " + model.bodies[pair.second].name) + ": " +
-             (pair.enabled ? "penalty, scale " + number(pair.penalty_scale) + ", damping " +
-                                 number(pair.damping) + ", friction " + number(pair.friction) +
-                                 (pair.where.line > 0 ? "" : " (default)")
-                           : std::string("off")));
+  for (const deck::ContactPair& pair : model.contacts) log_info(describe_contact(model, pair));
   const std::string mesh = sim.fem() ? ", " + std::to_string(sim.fem()->global_elements()) + " elements and " +
                                            std::to_string(sim.fem()->global_nodes()) + " nodes"
                                      : std::string();

@@ -47,7 +47,7 @@ SegmentContact::SegmentContact(const deck::Model& model, MPI_Comm comm)
   MPI_Comm_size(comm_, &size_);
   pair_index_.assign(static_cast<std::size_t>(bodies_) * bodies_, -1);
   for (const deck::ContactPair& pair : model.contacts) {
-    if (!pair.enabled) continue;
+    if (!pair.segment_penalty()) continue;
     const int p = static_cast<int>(pairs_.size());
     pairs_.push_back(pair);
     pair_index_[pair.first * bodies_ + pair.second] = p;

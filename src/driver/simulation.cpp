@@ -47,8 +47,9 @@ Simulation::Simulation(const deck::Model& model, MPI_Comm comm, const std::strin
       fem_ = std::make_unique<FemDomain>(model_, materials_, comm_);
   }
   particles_present_ = global_particle_count() > 0;
+  setup_particle_pairs();
   if (fem_ && std::any_of(model_.contacts.begin(), model_.contacts.end(),
-                          [](const deck::ContactPair& p) { return p.enabled; })) {
+                          [](const deck::ContactPair& p) { return p.segment_penalty(); })) {
     contact_ = std::make_unique<SegmentContact>(model_, comm_);
     contact_->set_time_step(ledger_.contact_time_step);
   }
@@ -109,11 +110,23 @@ void Simulation::rebuild() {
 
   decomposition_.rebuild(p.table, p.n_owned, p.col.position, radius, repartition_needed_);
   repartition_needed_ = false;
-  if (total_lagrangian())
+  if (total_lagrangian()) {
     rebuild_reference_list();
-  else
+    // Bonds join a body's own particles; the contact candidates come from the current positions.
+    if (!particle_pairs_.empty()) {
+      sph::NeighbourList current;
+      sph::build_neighbour_list(p.f64(p.col.position), p.f64(p.col.smoothing_length), p.n_owned, support_, skin_,
+                                current);
+      sph::route_pairs(p.i32(p.col.body), pair_route_, static_cast<int>(model_.bodies.size()), current,
+                       contact_list_);
+    }
+  } else {
     sph::build_neighbour_list(p.f64(p.col.position), p.f64(p.col.smoothing_length), p.n_owned, support_, skin_,
                               list_);
+    // Pairs of bodies in penalty contact (or none) leave the SPH sums, and so the kernel correction.
+    if (routes_pairs())
+      sph::route_pairs(p.i32(p.col.body), pair_route_, static_cast<int>(model_.bodies.size()), list_, contact_list_);
+  }
 
   const auto x = p.f64(p.col.position);
   const auto h = p.f64(p.col.smoothing_length);
@@ -145,13 +158,38 @@ void Simulation::decide_time_step() {
   StepLimits limits;
   if (particles_present_) limits.particles = calc_time_step_for_particles();
   if (fem_) limits.elements = fem_->time_step();
-  limits.coupling = spring_step_limit(model_.effective_cfl(), wall_.stiffest_frequency);
+  limits.coupling = std::min(spring_step_limit(model_.effective_cfl(), wall_.stiffest_frequency),
+                             spring_step_limit(model_.effective_cfl(), particle_contact_.stiffest_frequency));
   clock_.dt = driver::decide_time_step(limits, step_bound(clock_.dt_prev, clock_.dt), clock_.time, model_.run.end_time,
                                clock_.step, comm_);
 }
 
 std::vector<deck::ContactPair> Simulation::contact_pairs() const {
-  return contact_ ? contact_->pairs() : std::vector<deck::ContactPair>{};
+  std::vector<deck::ContactPair> pairs;
+  for (const deck::ContactPair& pair : model_.contacts)
+    if (pair.kind == deck::ContactKind::Penalty) pairs.push_back(pair);
+  return pairs;
+}
+
+void Simulation::setup_particle_pairs() {
+  const int bodies = static_cast<int>(model_.bodies.size());
+  pair_route_.assign(static_cast<std::size_t>(bodies) * bodies, sph::PairRoute::Keep);
+  particle_pair_of_.assign(static_cast<std::size_t>(bodies) * bodies, -1);
+  for (const deck::ContactPair& pair : model_.contacts) {
+    if (!pair.particles_only || pair.first == pair.second) continue;
+    sph::PairRoute route = sph::PairRoute::Keep;
+    if (pair.kind == deck::ContactKind::None) {
+      route = sph::PairRoute::Drop;
+      drops_pairs_ = true;
+    } else if (pair.kind == deck::ContactKind::Penalty) {
+      route = sph::PairRoute::Move;
+      const int index = static_cast<int>(particle_pairs_.size());
+      particle_pairs_.push_back(pair);
+      particle_pair_of_[pair.first * bodies + pair.second] = particle_pair_of_[pair.second * bodies + pair.first] =
+          index;
+    }
+    pair_route_[pair.first * bodies + pair.second] = pair_route_[pair.second * bodies + pair.first] = route;
+  }
 }
 
 PointSet Simulation::particle_points() {
@@ -231,10 +269,19 @@ void Simulation::kick(bool final) {
   if (!wall_.normal_force.empty())
     MPI_Allreduce(wall_.normal_force.data(), totals_.wall_force.data(), static_cast<int>(wall_.normal_force.size()),
                   MPI_DOUBLE, MPI_SUM, comm_);
-  totals_.pair_force.assign(contact_ ? contact_->pairs().size() : 0, {0, 0, 0});
-  if (contact_ && !totals_.pair_force.empty())
-    MPI_Allreduce(contact_->pair_force().data(), totals_.pair_force.data(),
-                  static_cast<int>(3 * totals_.pair_force.size()), MPI_DOUBLE, MPI_SUM, comm_);
+  // The penalty pairs' forces in deck order: segment pairs from the segment contact, particle pairs
+  // from the particle contact (each keeps its pairs in deck order).
+  totals_.pair_force.clear();
+  std::size_t segment = 0, particle = 0;
+  for (const deck::ContactPair& pair : model_.contacts) {
+    if (pair.segment_penalty()) totals_.pair_force.push_back(contact_->pair_force()[segment++]);
+    if (pair.particle_penalty())
+      totals_.pair_force.push_back(particle_contact_.pair_force.empty() ? std::array<double, 3>{0, 0, 0}
+                                                                        : particle_contact_.pair_force[particle++]);
+  }
+  if (!totals_.pair_force.empty())
+    MPI_Allreduce(MPI_IN_PLACE, totals_.pair_force.data(), static_cast<int>(3 * totals_.pair_force.size()),
+                  MPI_DOUBLE, MPI_SUM, comm_);
   if (clock_.step == 0 && ledger_.scale == 0.0) ledger_.initial_total = totals_.total;
   ledger_.scale = std::max({ledger_.scale, energy_floor_, prescribed_energy_, std::abs(ledger_.initial_total),
                             totals_.kinetic, std::abs(totals_.internal), std::abs(totals_.external_work),

@@ -23,7 +23,35 @@ const char* distribution_name(deck::Distribution d) {
   return d == deck::Distribution::Lattice ? "lattice" : "cylindrical";
 }
 
+std::string number(double x) { return format("%g", x); }
+
 }  // namespace
+
+std::string describe_contact(const deck::Model& model, const deck::ContactPair& pair) {
+  std::string text = "contact " + model.bodies[pair.first].name +
+                     (pair.first == pair.second ? " (self)" : " / " + model.bodies[pair.second].name) + ": ";
+  switch (pair.kind) {
+    case deck::ContactKind::Penalty:
+      text += (pair.particles_only ? "particle penalty, distance " + number(pair.contact_distance) +
+                                         (pair.distance_basis == deck::DistanceBasis::Spacing ? " x spacing"
+                                                                                              : " x h") +
+                                         ", scale "
+                                   : "penalty, scale ") +
+              number(pair.penalty_scale) + ", damping " + number(pair.damping) + ", friction " + number(pair.friction);
+      break;
+    case deck::ContactKind::Kernel:
+      text += "kernel (the SPH sums join the bodies: no release)";
+      break;
+    case deck::ContactKind::Tied:
+      text += "tied with offset" + (pair.tie_tolerance ? ", tolerance " + number(*pair.tie_tolerance) + " m"
+                                                       : std::string(", tolerance: the particle spacing"));
+      break;
+    case deck::ContactKind::None:
+      text += "off";
+      break;
+  }
+  return text + (pair.where.line > 0 ? "" : " (default)");
+}
 
 void print_model_summary(const deck::Model& model, const Simulation& sim) {
   const sph::ParticleSet& p = sim.particles();
@@ -84,6 +112,7 @@ void print_model_summary(const deck::Model& model, const Simulation& sim) {
                   total[0], elements, total[1], total[2], total[3], total[4], total[5]));
   log_info(format("estimated time step %.3e s (cfl %.2f SPH, %.2f FE): about %.0f steps to end_time %.3e s", dt,
                   model.effective_cfl(), model.fem_cfl(), std::ceil(model.run.end_time / dt), model.run.end_time));
+  for (const deck::ContactPair& pair : model.contacts) log_info("  " + describe_contact(model, pair));
   log_info("output folder: " + model.output.dir);
 }
 

@@ -114,4 +114,34 @@ void keep_pairs_within_groups(std::span<const std::int32_t> group, NeighbourList
   list.neighbours.resize(kept);
 }
 
+void route_pairs(std::span<const std::int32_t> group, std::span<const PairRoute> route, int groups,
+                 NeighbourList& list, NeighbourList& moved) {
+  moved.support = list.support;
+  moved.skin = list.skin;
+  moved.offsets.assign(list.offsets.size(), 0);
+  moved.neighbours.clear();
+  std::size_t kept = 0;
+  std::int32_t begin = 0;
+  for (std::size_t a = 0; a + 1 < list.offsets.size(); ++a) {
+    const std::int32_t end = list.offsets[a + 1];
+    for (std::int32_t k = begin; k < end; ++k) {
+      const std::int32_t b = list.neighbours[k];
+      switch (route[static_cast<std::size_t>(group[a]) * groups + group[b]]) {
+        case PairRoute::Keep:
+          list.neighbours[kept++] = b;
+          break;
+        case PairRoute::Move:
+          moved.neighbours.push_back(b);
+          break;
+        case PairRoute::Drop:
+          break;
+      }
+    }
+    begin = end;
+    list.offsets[a + 1] = static_cast<std::int32_t>(kept);
+    moved.offsets[a + 1] = static_cast<std::int32_t>(moved.neighbours.size());
+  }
+  list.neighbours.resize(kept);
+}
+
 }  // namespace hvi::sph

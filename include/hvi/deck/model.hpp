@@ -245,17 +245,40 @@ struct Wall {
   SourceLocation where;
 };
 
-// Penalty contact between two bodies (DECK.md [[contact]], thesis 4.2.2): node-to-segment between FE
-// bodies (symmetric: the nodes of each body against the surface of the other) and particle-to-segment
-// from an SPH body onto an FE body. Every pair of bodies with an FE body has it by default; a
-// [[contact]] entry changes a pair's settings or switches it off.
+// How two bodies meet (docs/deck.md [[contact]], thesis 4.2-4.3). Every pair of different bodies has
+// an entry; the parser resolves the defaults:
+//   penalty: with an FE body, node-to-segment contact (symmetric; particle-to-segment for an SPH
+//            body; thesis 4.2.2, LS-DYNA SOFT=2); between two SPH bodies, particle pairs within the
+//            contact distance pushed apart by a spring-dashpot (thesis 4.2.9-4.2.10). The default
+//            for any pair with an FE body, and for two SPH bodies of solids (materials with
+//            strength, not explosives).
+//   kernel:  two SPH bodies interact through the SPH sums, as one body would (no release, thesis
+//            4.2.2): the default when one of them is a fluid or an explosive, so detonation
+//            products still push what they touch.
+//   tied:    an SPH body's particles near an FE body's surface are tied to its segments with their
+//            offset (thesis 4.3; driver/ties.hpp).
+//   none:    the two bodies do not interact.
+// An entry naming one FE body alone is its self-contact (penalty, off unless asked for).
+enum class ContactKind { Penalty, Kernel, Tied, None };
+// What an SPH pair's contact distance is measured in: the particles' mean spacing (the particle
+// size, LS-DYNA's SRAD < 0) or their mean smoothing length (SRAD > 0).
+enum class DistanceBasis { Spacing, SmoothingLength };
 struct ContactPair {
-  int first = -1, second = -1;           // body indices, first < second
-  bool enabled = true;
-  double penalty_scale = 1.0;            // f_sf of the segment-based stiffness (4.2.8)
+  int first = -1, second = -1;           // body indices, first <= second
+  ContactKind kind = ContactKind::Penalty;
+  bool particles_only = false;           // both bodies are SPH bodies (resolved by the parser)
+  double penalty_scale = 1.0;            // f_sf of 4.2.8 (segments); PFACT of 4.2.9 (particle pairs)
   double damping = 0.0;                  // viscous damping, fraction of critical (4.2.12)
   double friction = 0.0;                 // Coulomb coefficient (static = dynamic)
+  // Particle pairs: in contact when closer than contact_distance x (s_a + s_b)/2 (or x (h_a + h_b)/2).
+  double contact_distance = 1.0;
+  DistanceBasis distance_basis = DistanceBasis::Spacing;
+  // Tied: a particle within this distance of the FE surface is tied (none: its own spacing).
+  std::optional<double> tie_tolerance;
   SourceLocation where;                  // of the [[contact]] entry; empty for a default pair
+
+  bool segment_penalty() const { return kind == ContactKind::Penalty && !particles_only; }
+  bool particle_penalty() const { return kind == ContactKind::Penalty && particles_only; }
 };
 
 struct Boundary {
@@ -317,7 +340,8 @@ struct Model {
   std::vector<Material> materials;
   std::vector<Body> bodies;
   std::vector<Wall> walls;
-  std::vector<ContactPair> contacts;     // resolved: every pair with an FE body, in (first, second) order
+  std::vector<ContactPair> contacts;     // resolved: every pair of bodies (and self-contacts), in
+                                         // (first, second) order
   std::vector<Boundary> boundaries;
   std::vector<Initial> initials;
   std::vector<Detonation> detonations;

@@ -18,6 +18,7 @@
 #include <memory>
 #include <vector>
 
+#include "hvi/contact/particle_contact.hpp"
 #include "hvi/contact/walls.hpp"
 #include "hvi/deck/model.hpp"
 #include "hvi/driver/fem_domain.hpp"
@@ -77,8 +78,8 @@ struct Totals {
   double energy_error = 0.0;   // (total - initial_total) / scale
   double tie_work = 0.0;       // EnergyLedger::tie_work at t^n
   std::vector<double> wall_force;  // per [[wall]], N
-  // Per enabled contact pair (SegmentContact::pairs()): the force on its first body from its
-  // second (N), at t^n.
+  // Per penalty pair (contact_pairs(): segment and particle contact, in deck order): the force on
+  // its first body from its second (N), at t^n.
   std::vector<std::array<double, 3>> pair_force;
   // Per body index (LS-DYNA's matsum): kinetic energy, internal energy (of active elements) and
   // hourglass energy; each sums to its total above.
@@ -131,7 +132,7 @@ class Simulation {
   const parallel::HaloPlan& halo() const { return decomposition_.halo(); }
   double halo_reach() const { return halo_radius_ - skin_; }
 
-  // The enabled contact pairs (empty without segment contact).
+  // The penalty pairs, segment and particle contact, in deck order (Totals::pair_force).
   std::vector<deck::ContactPair> contact_pairs() const;
 
   // Estimated stable time step of the current state (no relative motion), over all ranks: the
@@ -162,6 +163,10 @@ class Simulation {
   void couple();
   void calc_wall_forces();
   void calc_segment_contact_forces();
+  void calc_particle_contact_forces();
+  // How the SPH lists treat each pair of bodies (route_pairs), and the particle penalty pairs.
+  void setup_particle_pairs();
+  bool routes_pairs() const { return !particle_pairs_.empty() || drops_pairs_; }
   // The limits this rank's pass at t^n puts on dt^{n+1/2}, then the decision (time_step.hpp).
   void decide_time_step();
   double calc_time_step_for_particles() const;
@@ -197,7 +202,16 @@ class Simulation {
   double prescribed_energy_ = 0.0;  // sum 1/2 m v_set^2 over the prescribed velocity components
   contact::WallResult wall_;
   std::vector<double> wall_force_;      // [3 n_owned]
-  std::unique_ptr<SegmentContact> contact_;  // null without an enabled pair with an FE body
+  std::unique_ptr<SegmentContact> contact_;  // null without a segment penalty pair
+  // Particle penalty contact (contact/particle_contact.hpp): the candidate pairs, taken out of the
+  // SPH lists at each rebuild; per body pair its route and its index in particle_pairs_.
+  sph::NeighbourList contact_list_;
+  std::vector<sph::PairRoute> pair_route_;
+  std::vector<int> particle_pair_of_;
+  std::vector<deck::ContactPair> particle_pairs_;
+  bool drops_pairs_ = false;  // some pair of SPH bodies is "none"
+  contact::ParticleContactResult particle_contact_;
+  std::vector<double> particle_contact_force_;  // [3 n_total] scratch
   std::vector<double> coupling_force_;  // [3 n_owned] on the particles: contact, from the coupling phase
   // Scratch of calc_segment_contact_forces.
   std::vector<contact::Slave> slaves_;

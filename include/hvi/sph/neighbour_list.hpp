@@ -26,6 +26,14 @@ void build_neighbour_list(std::span<const double> x, std::span<const double> h, 
 // Removes the pairs whose rows carry different `group` values (e.g. bodies), keeping the order.
 void keep_pairs_within_groups(std::span<const std::int32_t> group, NeighbourList& list);
 
+// Where route_pairs sends a pair, by the groups (bodies) of its two rows.
+enum class PairRoute : std::uint8_t { Keep, Move, Drop };
+
+// Splits the list by route[group_a * groups + group_b]: Keep stays, Move goes to `moved` (rebuilt
+// with the same rows, support and skin), Drop goes; the order is kept in both.
+void route_pairs(std::span<const std::int32_t> group, std::span<const PairRoute> route, int groups,
+                 NeighbourList& list, NeighbourList& moved);
+
 // Has any pair possibly come into range since the build? max_displacement is the largest distance a
 // particle moved since the build, max_h_growth the largest increase of h (both over all ranks).
 inline bool needs_rebuild(const NeighbourList& list, double max_displacement, double max_h_growth) {

@@ -1,0 +1,60 @@
+#pragma once
+// Penalty contact between the particles of two SPH bodies (thesis 4.2.9-4.2.10, LS-DYNA's SPH-to-SPH
+// coupling). Two particles a, b of bodies in a penalty pair closer than the contact distance
+//   d_c = contact_distance x (s_a + s_b)/2     (or x (h_a + h_b)/2, deck distance_basis)
+// are pushed apart along n = (x_a - x_b)/|x_a - x_b| by a spring-dashpot (4.2.9-4.2.10):
+//   f_n = max(0, k (d_c - d) - c v_n),  k = penalty_scale x K_ab x (s_a + s_b)/2,
+//   c = damping x 2 sqrt(k m*),  m* = m_a m_b / (m_a + m_b),  v_n = (v_a - v_b) . n,
+// with K_ab = 2 K_a K_b / (K_a + K_b) the harmonic mean of the two materials' wave moduli rho0 c^2:
+// the stiffness of a column of the particles' material of cross-section s^2 and length s (as a
+// wall's, walls.hpp), so the spring's frequency is about sqrt(2 penalty_scale) c / s. The normal
+// force never pulls (no adhesion: the bodies separate as soon as they move apart). Coulomb
+// friction opposes the tangential relative velocity with at most friction x f_n, and never more than
+// stops the relative sliding of the pair within the kick.
+//
+// The pairs come from a half neighbour list (sph/neighbour_list.hpp) holding only the candidate pairs
+// of penalty body pairs: the SPH sums never see them, so the two bodies are free surfaces to each
+// other's kernels. The force on b is exactly minus the force on a (the same expression in a and b).
+// Pure: no MPI; the caller sums the pair forces over the ranks.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "hvi/deck/model.hpp"
+#include "hvi/sph/neighbour_list.hpp"
+
+namespace hvi::contact {
+
+struct ParticleContactInput {
+  std::span<const double> position;            // [3 n_total] at t^n
+  std::span<const double> velocity;            // [3 n_total] at t^{n-1/2}
+  std::span<const double> mass;
+  std::span<const double> spacing;             // initial particle spacing s
+  std::span<const double> smoothing_length;
+  std::span<const std::int32_t> body;
+  std::span<const std::int32_t> material;
+  std::span<const std::uint8_t> failed;        // a failed particle takes part in no contact
+  std::span<const double> wave_modulus;        // per material: rho0 c^2
+  std::size_t n_owned = 0;
+  const sph::NeighbourList* list = nullptr;    // the candidate pairs
+  // The pairs' settings: pair_of[a * bodies + b] indexes `pairs` (-1: none) for body indices a, b.
+  std::span<const int> pair_of;
+  int bodies = 0;
+  std::span<const deck::ContactPair> pairs;
+  double dt_kick = 0.0;                        // the longest kick the force acts over (friction cap)
+};
+
+struct ParticleContactResult {
+  // max over the owned particles a of sqrt(2 sum_b k_ab / m_a): a bound on the angular frequency of
+  // the contact springs (Gershgorin), for the time step.
+  double stiffest_frequency = 0.0;
+  std::size_t touching = 0;                    // pairs with a force
+  // Per entry of `pairs`: the force on the owned particles of its first body from its second (N).
+  std::vector<std::array<double, 3>> pair_force;
+};
+
+// Adds the contact forces to `force` ([3 n_total]; rows >= n_owned are scratch).
+ParticleContactResult calc_particle_contact_forces(const ParticleContactInput& in, std::span<double> force);
+
+}  // namespace hvi::contact

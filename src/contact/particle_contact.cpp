@@ -1,0 +1,80 @@
+#include "hvi/contact/particle_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hvi::contact {
+
+ParticleContactResult calc_particle_contact_forces(const ParticleContactInput& in, std::span<double> force) {
+  ParticleContactResult result;
+  result.pair_force.assign(in.pairs.size(), {0, 0, 0});
+  const sph::NeighbourList& list = *in.list;
+  std::vector<double> stiffness_sum(in.n_owned, 0.0);
+  for (std::size_t a = 0; a < in.n_owned; ++a) {
+    if (in.failed[a]) continue;
+    for (std::int32_t j = list.offsets[a]; j < list.offsets[a + 1]; ++j) {
+      const std::size_t b = static_cast<std::size_t>(list.neighbours[j]);
+      if (in.failed[b]) continue;
+      const int p = in.pair_of[in.body[a] * in.bodies + in.body[b]];
+      if (p < 0) continue;
+      const deck::ContactPair& pair = in.pairs[p];
+      double r[3], d2 = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        r[c] = in.position[3 * a + c] - in.position[3 * b + c];
+        d2 += r[c] * r[c];
+      }
+      const double scale = pair.distance_basis == deck::DistanceBasis::Spacing
+                               ? 0.5 * (in.spacing[a] + in.spacing[b])
+                               : 0.5 * (in.smoothing_length[a] + in.smoothing_length[b]);
+      const double reach = pair.contact_distance * scale;
+      if (d2 >= reach * reach || d2 == 0.0) continue;
+      const double d = std::sqrt(d2);
+      double n[3];
+      for (int c = 0; c < 3; ++c) n[c] = r[c] / d;
+      const double Ka = in.wave_modulus[in.material[a]], Kb = in.wave_modulus[in.material[b]];
+      const double k = pair.penalty_scale * (2.0 * Ka * Kb / (Ka + Kb)) * 0.5 * (in.spacing[a] + in.spacing[b]);
+      const double m_star = in.mass[a] * in.mass[b] / (in.mass[a] + in.mass[b]);
+      double v[3], vn = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        v[c] = in.velocity[3 * a + c] - in.velocity[3 * b + c];
+        vn += v[c] * n[c];
+      }
+      const double fn = std::max(0.0, k * (reach - d) - pair.damping * 2.0 * std::sqrt(k * m_star) * vn);
+      stiffness_sum[a] += k;
+      if (b < in.n_owned) stiffness_sum[b] += k;
+      if (fn <= 0.0) continue;
+      ++result.touching;
+      double f[3];
+      for (int c = 0; c < 3; ++c) f[c] = fn * n[c];
+      if (pair.friction > 0.0) {
+        double vt[3], speed2 = 0.0;
+        for (int c = 0; c < 3; ++c) {
+          vt[c] = v[c] - vn * n[c];
+          speed2 += vt[c] * vt[c];
+        }
+        if (speed2 > 0.0) {
+          const double speed = std::sqrt(speed2);
+          const double ft = std::min(pair.friction * fn, m_star * speed / in.dt_kick);
+          for (int c = 0; c < 3; ++c) f[c] -= ft * vt[c] / speed;
+        }
+      }
+      for (int c = 0; c < 3; ++c) {
+        force[3 * a + c] += f[c];
+        force[3 * b + c] -= f[c];
+      }
+      // The force on the first body's owned particles (a pair with a ghost is also listed on the
+      // ghost's rank, which adds its own owned side).
+      const bool a_first = in.body[a] == pair.first;
+      for (int c = 0; c < 3; ++c) {
+        if (a_first) result.pair_force[p][c] += f[c];
+        if (!a_first && b < in.n_owned) result.pair_force[p][c] -= f[c];
+      }
+    }
+  }
+  for (std::size_t a = 0; a < in.n_owned; ++a)
+    if (stiffness_sum[a] > 0.0)
+      result.stiffest_frequency = std::max(result.stiffest_frequency, std::sqrt(2.0 * stiffness_sum[a] / in.mass[a]));
+  return result;
+}
+
+}  // namespace hvi::contact
