@@ -55,15 +55,19 @@ std::vector<Initial> parse_initials(const TableReader& deck, const std::vector<B
   const std::vector<std::string> body_names = names_of(bodies);
   std::vector<Initial> initials;
   for (const TableReader& entry : deck.array_of_tables("initial")) {
-    entry.reject_unknown_keys({"body", "region", "internal_energy", "velocity"});
+    entry.reject_unknown_keys({"body", "region", "internal_energy", "velocity", "angular_velocity", "center"});
     Initial initial;
     initial.body = index_of_name(entry, "body", body_names, "[[body]]");
     initial.region = optional_region(entry);
     initial.internal_energy = entry.optional_number("internal_energy", Range::at_least(0));
     initial.velocity = entry.optional_vec3("velocity");
-    if (!initial.internal_energy && !initial.velocity)
+    initial.angular_velocity = entry.optional_vec3("angular_velocity");
+    if (entry.has("center") && !initial.angular_velocity)
+      entry.fail("center", "is the centre of a spin: give angular_velocity too");
+    initial.center = entry.optional_vec3("center").value_or(initial.center);
+    if (!initial.internal_energy && !initial.velocity && !initial.angular_velocity)
       entry.fail_here("internal_energy",
-                      entry.what() + " sets nothing: give internal_energy and/or velocity");
+                      entry.what() + " sets nothing: give internal_energy, velocity and/or angular_velocity");
     initial.where = entry.location();
     initials.push_back(std::move(initial));
   }

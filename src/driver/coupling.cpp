@@ -32,6 +32,21 @@ void Simulation::couple() {
     add_wall_result(wall_, fem_->calc_wall_forces(wave_modulus_, longest_kick()));
   if (!particle_pairs_.empty()) calc_particle_contact_forces();
   if (contact_) calc_segment_contact_forces();
+  if (ties_) transfer_tie_loads();
+}
+
+void Simulation::transfer_tie_loads() {
+  // A tied particle's whole force: its SPH acceleration, walls and contact (thesis 4.3: "the nodal
+  // force and nodal mass of each slave node are distributed to the master nodes").
+  const sph::ParticleSet& p = particles_;
+  const auto mass = p.f64(p.col.mass), acc = p.f64(p.col.acceleration);
+  particle_force_.resize(3 * p.n_owned);
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t k = 3 * i + c;
+      particle_force_[k] = mass[i] * acc[k] + wall_force_[k] + coupling_force_[k];
+    }
+  ties_->transfer(p, particle_force_, *fem_);
 }
 
 void Simulation::calc_particle_contact_forces() {

@@ -227,6 +227,7 @@ FemDomain::FemDomain(const deck::Model& model, std::span<const material::Materia
 void FemDomain::partition(Topology& topology) {
   topology.element_rank = parallel::partition_elements(topology.connectivity, topology.n_nodes, comm_);
   topology.node_owner = parallel::node_owners(topology.connectivity, topology.element_rank, topology.n_nodes);
+  element_owner_ = topology.element_rank;  // ties find their segment's rank from it
 }
 
 void FemDomain::build_halo(const Topology& topology) {
@@ -302,10 +303,12 @@ void FemDomain::apply_initial_conditions(const deck::Model& model) {
   }
   std::vector<std::uint8_t> heated(elements_.n_owned, 0);
   for (const deck::Initial& init : model.initials) {
-    if (init.velocity)
+    if (init.velocity || init.angular_velocity)
       for (std::size_t n = 0; n < nodes_.n_owned; ++n)
-        if (node_body[n] == init.body && in_region(init.region, &x0[3 * n]))
-          for (int c = 0; c < 3; ++c) v[3 * n + c] = (*init.velocity)[c];
+        if (node_body[n] == init.body && in_region(init.region, &x0[3 * n])) {
+          const deck::Vec3 now = init.velocity_at(&x0[3 * n], {v[3 * n], v[3 * n + 1], v[3 * n + 2]});
+          for (int c = 0; c < 3; ++c) v[3 * n + c] = now[c];
+        }
     if (!init.internal_energy) continue;
     std::vector<IdTerm> inside;  // (element id, mass)
     const auto id = elements_.id();

@@ -100,6 +100,7 @@ PointSet FemDomain::node_points() {
   p.force = nodes_.f64(col.force);
   p.wall_force = wall_force_;
   p.coupling_force = nodes_.f64(col.coupling_force);
+  if (has_ties_) p.tie_force = nodes_.f64(col.tie_force);
   p.fix_mask = nodes_.u8(col.fix_mask);
   p.fix_velocity = nodes_.f64(col.fix_velocity);
   p.body = nodes_.i32(col.body);

@@ -23,7 +23,11 @@ void FemDomain::setup_surface(const Topology& topology) {
     }
   int local = std::any_of(contact_body_.begin(), contact_body_.end(), [](std::uint8_t b) { return b != 0; });
   has_contact_ = local != 0;  // the model is the same on every rank
-  if (!has_contact_) return;
+  const bool ties = std::any_of(model_.contacts.begin(), model_.contacts.end(),
+                                [](const deck::ContactPair& p) { return p.kind == deck::ContactKind::Tied; });
+  has_faces_ = has_contact_ || ties;
+  has_ties_ = ties;
+  if (!has_faces_) return;
   const auto id = elements_.id();
   face_across_ = fem::face_neighbours(topology.connectivity, std::span<const std::uint64_t>(id.data(), elements_.n_owned));
   across_eroded_.assign(face_across_.size(), 0);
@@ -31,6 +35,7 @@ void FemDomain::setup_surface(const Topology& topology) {
   for (std::size_t k = 0; k < face_across_.size(); ++k)
     if (face_across_[k] >= 0) watched_.push_back({face_across_[k], static_cast<std::int64_t>(k)});
   std::sort(watched_.begin(), watched_.end());
+  if (!has_contact_) return;
   // After a restart some elements are eroded already: they count as news once.
   std::vector<std::int64_t> eroded_ids;
   const auto eroded = elements_.u8(elements_.col.eroded);
@@ -165,12 +170,14 @@ void FemDomain::contact_slaves(std::vector<contact::Slave>& slaves, std::vector<
   }
 }
 
-void FemDomain::set_contact_forces(std::span<const NodeContactTerm> terms) {
+std::vector<NodeContactTerm> FemDomain::terms_on_owners(std::span<const NodeContactTerm> terms) const {
   // Terms for a ghost row go to the node's owner, by global id (owned rows are sorted by id).
   struct Remote {
     std::uint64_t node;
     std::int64_t key;
     double force[3];
+    double mass;
+    std::int32_t body;
   };
   const auto id = nodes_.id();
   const std::vector<std::int32_t>& owner = halo_.ghost_owner();
@@ -181,20 +188,39 @@ void FemDomain::set_contact_forces(std::span<const NodeContactTerm> terms) {
     if (t.row < n_owned)
       mine.push_back(t);
     else
-      outgoing[owner[t.row - n_owned]].push_back({id[t.row], t.key, {t.force[0], t.force[1], t.force[2]}});
+      outgoing[owner[t.row - n_owned]].push_back(
+          {id[t.row], t.key, {t.force[0], t.force[1], t.force[2]}, t.mass, t.body});
   }
   const auto owned_ids = id.first(nodes_.n_owned);
   for (const Remote& r : parallel::exchange_items(outgoing, comm_)) {
     const auto at = std::lower_bound(owned_ids.begin(), owned_ids.end(), r.node);
-    mine.push_back({at - owned_ids.begin(), r.key, {r.force[0], r.force[1], r.force[2]}});
+    mine.push_back({at - owned_ids.begin(), r.key, {r.force[0], r.force[1], r.force[2]}, r.mass, r.body});
   }
   std::sort(mine.begin(), mine.end(), [](const NodeContactTerm& a, const NodeContactTerm& b) {
     return a.row != b.row ? a.row < b.row : a.key < b.key;
   });
+  return mine;
+}
+
+void FemDomain::set_contact_forces(std::span<const NodeContactTerm> terms) {
   auto force = nodes_.f64(nodes_.col.coupling_force);
   std::fill(force.begin(), force.end(), 0.0);
-  for (const NodeContactTerm& t : mine)
+  for (const NodeContactTerm& t : terms_on_owners(terms))
     for (int c = 0; c < 3; ++c) force[3 * t.row + c] += t.force[c];
+}
+
+void FemDomain::set_tie_terms(std::span<const NodeContactTerm> terms) {
+  auto force = nodes_.f64(nodes_.col.tie_force), mass = nodes_.f64(nodes_.col.tied_mass);
+  auto body = nodes_.i32(nodes_.col.tied_body);
+  std::fill(force.begin(), force.end(), 0.0);
+  std::fill(mass.begin(), mass.end(), 0.0);
+  std::fill(body.begin(), body.end(), -1);
+  for (const NodeContactTerm& t : terms_on_owners(terms)) {
+    for (int c = 0; c < 3; ++c) force[3 * t.row + c] += t.force[c];
+    mass[t.row] += t.mass;
+    // A node shared by ties of several SPH bodies counts their mass with the lowest one.
+    body[t.row] = body[t.row] < 0 ? t.body : std::min(body[t.row], t.body);
+  }
 }
 
 }  // namespace hvi::driver

@@ -32,8 +32,10 @@ void apply_initial_conditions(const deck::Model& model, sph::ParticleSet& p, MPI
     MPI_Allreduce(&local_mass, &region_mass, 1, MPI_DOUBLE, MPI_SUM, comm);
     for (std::size_t i = 0; i < n; ++i) {
       if (body[i] != init.body || !in_region(init.region, &x0[3 * i])) continue;
-      if (init.velocity)
-        for (int c = 0; c < 3; ++c) v[3 * i + c] = (*init.velocity)[c];
+      if (init.velocity || init.angular_velocity) {
+        const deck::Vec3 now = init.velocity_at(&x0[3 * i], {v[3 * i], v[3 * i + 1], v[3 * i + 2]});
+        for (int c = 0; c < 3; ++c) v[3 * i + c] = now[c];
+      }
       if (init.internal_energy && region_mass > 0.0) e[i] += *init.internal_energy / region_mass;
     }
   }

@@ -25,10 +25,12 @@ void kick_points(const PointSet& p, double first, double second, bool final, Ste
       own.internal += internal;
       if (!final) p.internal_energy[i] += (first + second) * p.heating_rate[i];
     }
-    double coupled[3] = {0, 0, 0};
+    double coupled[3] = {0, 0, 0}, tied_force[3] = {0, 0, 0};
     for (int c = 0; c < 3; ++c) {
       coupled[c] = has(p.coupling_force) ? p.coupling_force[3 * i + c] : 0.0;
-      own.contact_force[c] += coupled[c] + (has(p.acceleration) ? p.mass[i] * p.acceleration[3 * i + c] : 0.0);
+      tied_force[c] = has(p.tie_force) ? p.tie_force[3 * i + c] : 0.0;
+      own.contact_force[c] +=
+          coupled[c] + tied_force[c] + (has(p.acceleration) ? p.mass[i] * p.acceleration[3 * i + c] : 0.0);
     }
     if (follows) {
       // Moved by its segment: the nodes carry its inertia and its force; v^n is not known here.
@@ -44,6 +46,7 @@ void kick_points(const PointSet& p, double first, double second, bool final, Ste
       double f = coupled[c];
       if (has(p.force)) f += p.force[3 * i + c];
       if (has(p.wall_force)) f += p.wall_force[3 * i + c];
+      if (has(p.tie_force)) f += tied_force[c];
       const double a = (has(p.acceleration) ? p.acceleration[3 * i + c] : 0.0) + f / m;
       const double v_old = p.velocity[3 * i + c];
       double v_half = v_old + first * a;   // v^n
@@ -61,6 +64,8 @@ void kick_points(const PointSet& p, double first, double second, bool final, Ste
       // a prescribed component the constraint's impulse books the rest).
       sums.contact_work_to_step += coupled[c] * first * 0.5 * (v_old + v_half);
       sums.contact_work_after_step += coupled[c] * second * 0.5 * (v_half + v_new);
+      sums.tie_work_to_step += tied_force[c] * first * 0.5 * (v_old + v_half);
+      sums.tie_work_after_step += tied_force[c] * second * 0.5 * (v_half + v_new);
       p.velocity_at_step[3 * i + c] = v_step[c] = v_half;
       kinetic2 += v_half * v_half;
       if (!final) p.velocity[3 * i + c] = v_new;

@@ -67,6 +67,18 @@ bool has_fem_bodies(const deck::Model& model) {
                      [](const deck::Body& b) { return b.method == deck::Method::Fem; });
 }
 
+bool has_ties(const deck::Model& model) {
+  return std::any_of(model.contacts.begin(), model.contacts.end(),
+                     [](const deck::ContactPair& p) { return p.kind == deck::ContactKind::Tied; });
+}
+// The names of a tied pair's SPH body and FE body.
+std::string sph_side(const deck::Model& model, const deck::ContactPair& pair) {
+  return model.bodies[model.bodies[pair.first].method == deck::Method::Sph ? pair.first : pair.second].name;
+}
+std::string fem_side(const deck::Model& model, const deck::ContactPair& pair) {
+  return model.bodies[model.bodies[pair.first].method == deck::Method::Fem ? pair.first : pair.second].name;
+}
+
 std::vector<std::string> history_columns(const deck::Model& model) {
   std::vector<std::string> columns{"time",           "step",         "dt",         "kinetic_energy",
                                    "internal_energy", "contact_energy", "total_energy", "momentum_x",
@@ -90,8 +102,15 @@ std::vector<std::string> history_columns(const deck::Model& model) {
     columns.push_back("internal_energy_" + body.name);
     if (body.method == deck::Method::Fem) columns.push_back("hourglass_energy_" + body.name);
   }
-  // Last, so that the columns before them keep their places: angular momentum about the origin.
+  // Last, so that the columns before them keep their places: angular momentum about the origin;
+  // with ties, the work their forces did on the FE nodes and per tied pair |force on the FE body|.
   for (const char* axis : {"_x", "_y", "_z"}) columns.push_back(std::string("angular_momentum") + axis);
+  if (has_ties(model)) {
+    columns.push_back("tie_work");
+    for (const deck::ContactPair& pair : model.contacts)
+      if (pair.kind == deck::ContactKind::Tied)
+        columns.push_back("tie_force_" + sph_side(model, pair) + "_" + fem_side(model, pair));
+  }
   return columns;
 }
 
@@ -115,6 +134,10 @@ std::vector<double> history_row(const Simulation& sim) {
     if (bodies[b].method == deck::Method::Fem) row.push_back(t.body_hourglass[b]);
   }
   row.insert(row.end(), t.angular_momentum.begin(), t.angular_momentum.end());
+  if (has_ties(sim.model())) {
+    row.push_back(t.tie_work);
+    for (const auto& f : t.tie_force) row.push_back(std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]));
+  }
   return row;
 }
 
@@ -192,6 +215,7 @@ class Outputs {
     meta.body_hourglass_energy = sim.ledger().body_hourglass;
     meta.contact_work = sim.ledger().contact_work;
     meta.contact_time_step = sim.ledger().contact_time_step;
+    meta.tie_work = sim.ledger().tie_work;
     meta.digest = digest;
     meta.sources = sim.model().sources;
     meta.schedule = schedule_.encode();
@@ -321,6 +345,10 @@ void run(const RunOptions& options, MPI_Comm comm) {
 
   log_info("hvi " + std::string(HVI_VERSION) + ": " + (model.title.empty() ? options.deck : model.title));
   for (const deck::ContactPair& pair : model.contacts) log_info(describe_contact(model, pair));
+  if (const TieCoupling* ties = sim.ties(); ties && !sim.tied_counts().empty())
+    for (std::size_t k = 0; k < ties->pairs().size(); ++k)
+      log_info("ties " + model.bodies[ties->pairs()[k].first].name + " -> " + model.bodies[ties->pairs()[k].second].name +
+               ": " + std::to_string(sim.tied_counts()[k]) + " particles tied to its faces with their offsets");
   const std::string mesh = sim.fem() ? ", " + std::to_string(sim.fem()->global_elements()) + " elements and " +
                                            std::to_string(sim.fem()->global_nodes()) + " nodes"
                                      : std::string();
@@ -332,6 +360,7 @@ void run(const RunOptions& options, MPI_Comm comm) {
   const std::int64_t first_step = sim.clock().step;
   double first_dt = 0.0;  // the run's (or restart's) first decided step
   bool inversion_reported = false;
+  std::int64_t released_reported = 0;
   const auto finished = [&]() {
     const Clock& c = sim.clock();
     return c.time >= model.run.end_time * (1.0 - 1e-12) || (model.run.max_steps && c.step >= *model.run.max_steps);
@@ -363,6 +392,14 @@ void run(const RunOptions& options, MPI_Comm comm) {
                  " inverted (a volume or Gauss-point Jacobian not positive) and eroded: the mesh cannot "
                  "follow the deformation there (B-bar elements invert at a Gauss point first); eroded_mass "
                  "in history.csv counts their mass");
+      }
+      // A tied particle whose face's element eroded moves on its own from then on.
+      if (sim.totals().ties_released > released_reported) {
+        const std::int64_t n = sim.totals().ties_released - released_reported;
+        released_reported = sim.totals().ties_released;
+        log_info("at step " + std::to_string(clock.step) + ", t " + format_seconds(clock.time) + ": " +
+                 std::to_string(n) + (n == 1 ? " tied particle" : " tied particles") +
+                 " released (the element of its face eroded), " + std::to_string(released_reported) + " so far");
       }
       if (model.run.energy_error_limit > 0.0 && std::abs(sim.totals().energy_error) > model.run.energy_error_limit)
         throw NumericalError("the relative energy error " + std::to_string(sim.totals().energy_error) +

@@ -48,6 +48,14 @@ Simulation::Simulation(const deck::Model& model, MPI_Comm comm, const std::strin
   }
   particles_present_ = global_particle_count() > 0;
   setup_particle_pairs();
+  if (std::any_of(model_.contacts.begin(), model_.contacts.end(),
+                  [](const deck::ContactPair& p) { return p.kind == deck::ContactKind::Tied; })) {
+    ties_ = std::make_unique<TieCoupling>(model_, comm_);
+    if (checkpoint)
+      ties_->locate_segments(particles_, *fem_);
+    else
+      tied_counts_ = ties_->tie_particles(particles_, *fem_);
+  }
   if (fem_ && std::any_of(model_.contacts.begin(), model_.contacts.end(),
                           [](const deck::ContactPair& p) { return p.segment_penalty(); })) {
     contact_ = std::make_unique<SegmentContact>(model_, comm_);
@@ -69,8 +77,8 @@ void Simulation::restore(const std::string& checkpoint) {
   if (io::checkpoint_has_group(checkpoint, comm_, "mesh_elements"))
     fem_ = std::make_unique<FemDomain>(model_, materials_, comm_, checkpoint);
   clock_ = {meta.time, meta.step, meta.dt_prev, meta.dt};
-  ledger_ = {meta.external_work,        meta.hourglass_energy, meta.contact_work, meta.contact_time_step,
-             meta.initial_total_energy, meta.energy_scale,     meta.body_hourglass_energy};
+  ledger_ = {meta.external_work,        meta.hourglass_energy, meta.contact_work,          meta.contact_time_step,
+             meta.initial_total_energy, meta.energy_scale,     meta.body_hourglass_energy, meta.tie_work};
 }
 
 std::int64_t Simulation::global_particle_count() const {
@@ -209,6 +217,10 @@ PointSet Simulation::particle_points() {
   points.fix_velocity = p.f64(col.fix_velocity);
   points.body = p.i32(col.body);
   points.failed = p.u8(col.failed);
+  if (ties_) {
+    TieCoupling::tied_rows(p, tied_rows_);
+    points.follows = tied_rows_;
+  }
   points.internal_energy = p.f64(col.internal_energy);
   points.heating_rate = p.f64(col.heating_rate);
   return points;
@@ -222,6 +234,7 @@ void Simulation::kick(bool final) {
   const double first = 0.5 * clock_.dt_prev, second = final ? 0.0 : 0.5 * clock_.dt;
   const std::size_t bodies = model_.bodies.size();
   StepSums sums(bodies);
+  if (ties_) sums.ties_released = static_cast<double>(ties_->released());
   sums.wall_energy = wall_.contact_energy;
   sums.wall_friction_power = wall_.friction_power;
   kick_points(particle_points(), first, second, final, sums);
@@ -261,8 +274,15 @@ void Simulation::kick(bool final) {
   totals_.eroded_energy = sums.eroded_energy;
   totals_.eroded_elements.total = std::llround(sums.eroded_count);
   for (int bit = 0; bit < 4; ++bit) totals_.eroded_elements.by_reason[bit] = std::llround(sums.eroded_by_reason[bit]);
-  ledger_.tie_work += sums.tie_power_mismatch * (first + second);
-  totals_.tie_work = ledger_.tie_work;
+  totals_.tie_work = ledger_.tie_work + sums.tie_work_to_step;
+  if (!final) ledger_.tie_work += sums.tie_work_to_step + sums.tie_work_after_step;
+  totals_.ties_released = std::llround(sums.ties_released);
+  totals_.tie_force.assign(ties_ ? ties_->pairs().size() : 0, {0, 0, 0});
+  if (ties_ && !totals_.tie_force.empty()) {
+    totals_.tie_force = ties_->pair_force();
+    MPI_Allreduce(MPI_IN_PLACE, totals_.tie_force.data(), static_cast<int>(3 * totals_.tie_force.size()), MPI_DOUBLE,
+                  MPI_SUM, comm_);
+  }
   totals_.total = totals_.kinetic + totals_.internal + totals_.contact + totals_.hourglass + totals_.eroded_energy -
                   totals_.external_work;
   totals_.wall_force.resize(wall_.normal_force.size());
@@ -309,6 +329,10 @@ void Simulation::drift() {
   const double dt = clock_.dt;
   bool finite = drift_points(particle_points(), dt);
   if (fem_) finite &= drift_points(fem_->node_points(), dt);
+  if (ties_) {
+    fem_->refresh_ghost_positions();
+    ties_->follow(particles_, *fem_, dt);
+  }
 
   // How far the particles have moved since the lists were built. A failed particle is in no pair,
   // so how far it has flown does not make the lists stale (products expanded into vacuum move at

@@ -21,9 +21,12 @@ NodeSet::NodeSet() {
   // Its elastic tangential displacement against the face it touches (friction; node_to_segment.hpp).
   col.contact_stick = state("contact_stick", FieldType::F64, 3);
   col.force = table.add_column("force", FieldType::F64, 3, kScratch);
-  // Penalty contact forces on the node (contact/node_to_segment.hpp) and the forces of the particles
-  // tied to it, summed onto the owner like `force` but kept apart, for the contact energy.
+  // Penalty contact forces on the node (contact/node_to_segment.hpp), summed onto the owner like
+  // `force` but kept apart, for the contact energy.
   col.coupling_force = table.add_column("coupling_force", FieldType::F64, 3, kScratch);
+  // The forces of the particles tied to the node's faces (contact/tied_offset.hpp), kept apart for
+  // the tie work.
+  col.tie_force = table.add_column("tie_force", FieldType::F64, 3, kScratch);
   // The share of the tied particles' mass the node carries (clamped shape-function weights), and
   // the body of those particles (-1: none), from the coupling phase.
   col.tied_mass = table.add_column("tied_mass", FieldType::F64, 1, kScratch);

@@ -38,6 +38,12 @@ ParticleSet::ParticleSet() {
   col.critical_work = state("critical_work", FieldType::F64, 1);  // Rittel's W_crit, < 0 until reached
   col.burn_fraction = state("burn_fraction", FieldType::F64, 1);  // explosives (4.1.28)
   col.lighting_time = state("lighting_time", FieldType::F64, 1);  // explosives: arrival of the detonation
+  col.tie_segment = state("tie_segment", FieldType::I64, 1);
+  col.tie_xi = state("tie_xi", FieldType::F64, 1);
+  col.tie_eta = state("tie_eta", FieldType::F64, 1);
+  col.tie_offset = state("tie_offset", FieldType::F64, 1);
+  // Recomputed after a restart (the elements' partition depends on the rank count).
+  col.tie_rank = state("tie_rank", FieldType::I32, 1);
 
   col.sound_speed = scratch("sound_speed", 1);
   col.gradient_correction = scratch("gradient_correction", 6);  // B of the corrected kernel gradient

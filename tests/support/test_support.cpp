@@ -179,3 +179,81 @@ GatheredState read_output_rows(const std::string& path, const std::string& group
 }
 
 }  // namespace hvi::test
+
+#include <map>
+
+#include "hvi/contact/tied_offset.hpp"
+#include "hvi/geometry/hex_mesh.hpp"
+#include "hvi/parallel/item_exchange.hpp"
+
+namespace hvi::test {
+
+double largest_tie_separation(const driver::Simulation& sim, std::int64_t* tied) {
+  // Every element's corner node ids and every node's position on rank 0, then each tied particle
+  // against phi of its face's corners there.
+  struct ElementNodes {
+    std::uint64_t id;
+    std::uint64_t node[8];
+  };
+  struct NodePosition {
+    std::uint64_t id;
+    double x[3];
+  };
+  struct TiedParticle {
+    std::int64_t segment;
+    double xi, eta, offset, x[3];
+  };
+  const MPI_Comm comm = sim.comm();
+  const int size = comm_size(comm);
+  std::vector<std::vector<ElementNodes>> elements(size);
+  std::vector<std::vector<NodePosition>> nodes(size);
+  std::vector<std::vector<TiedParticle>> particles(size);
+  const fem::NodeSet& n = sim.fem()->nodes();
+  const fem::ElementSet& e = sim.fem()->elements();
+  const auto node_id = n.id();
+  const auto conn = e.connectivity();
+  const auto element_id = e.id();
+  for (std::size_t k = 0; k < e.n_owned; ++k) {
+    ElementNodes item{element_id[k], {}};
+    for (int I = 0; I < 8; ++I) item.node[I] = node_id[conn[8 * k + I]];
+    elements[0].push_back(item);
+  }
+  const auto x = n.f64(n.col.position);
+  for (std::size_t k = 0; k < n.n_owned; ++k) nodes[0].push_back({node_id[k], {x[3 * k], x[3 * k + 1], x[3 * k + 2]}});
+  const sph::ParticleSet& p = sim.particles();
+  const auto segment = p.table.get<std::int64_t>(p.col.tie_segment);
+  const auto px = p.f64(p.col.position);
+  for (std::size_t k = 0; k < p.n_owned; ++k)
+    if (segment[k] != 0)
+      particles[0].push_back({segment[k] - 1, p.f64(p.col.tie_xi)[k], p.f64(p.col.tie_eta)[k],
+                              p.f64(p.col.tie_offset)[k], {px[3 * k], px[3 * k + 1], px[3 * k + 2]}});
+  const std::vector<ElementNodes> all_elements = parallel::exchange_items(elements, comm);
+  const std::vector<NodePosition> all_nodes = parallel::exchange_items(nodes, comm);
+  const std::vector<TiedParticle> all_particles = parallel::exchange_items(particles, comm);
+  double worst = 0.0;
+  if (comm_rank(comm) == 0) {
+    std::map<std::uint64_t, const ElementNodes*> by_element;
+    for (const ElementNodes& item : all_elements) by_element[item.id] = &item;
+    std::map<std::uint64_t, const NodePosition*> by_node;
+    for (const NodePosition& item : all_nodes) by_node[item.id] = &item;
+    for (const TiedParticle& t : all_particles) {
+      const ElementNodes& element = *by_element.at(static_cast<std::uint64_t>(t.segment / 6));
+      std::array<double, 12> corners;
+      for (int j = 0; j < 4; ++j) {
+        const NodePosition& node = *by_node.at(element.node[geometry::kHexFaceCorners[t.segment % 6][j]]);
+        for (int c = 0; c < 3; ++c) corners[3 * j + c] = node.x[c];
+      }
+      const std::array<double, 3> at = contact::tied_position(corners, {t.xi, t.eta, t.offset, true});
+      worst = std::max(worst, std::hypot(at[0] - t.x[0], at[1] - t.x[1], at[2] - t.x[2]));
+    }
+  }
+  if (tied) {
+    long long count = static_cast<long long>(all_particles.size());
+    MPI_Bcast(&count, 1, MPI_LONG_LONG, 0, comm);
+    *tied = count;
+  }
+  MPI_Bcast(&worst, 1, MPI_DOUBLE, 0, comm);
+  return worst;
+}
+
+}  // namespace hvi::test

@@ -49,6 +49,11 @@ GatheredState gather_state(const driver::Simulation& sim);
 // The same for the FE nodes (half-step velocities); the simulation must have a mesh.
 GatheredState gather_nodes(const driver::Simulation& sim);
 
+// The largest distance between a tied particle and where its tie puts it on its face's corners
+// now (contact/tied_offset.hpp), checked on rank 0 from every rank's elements, nodes and
+// particles; the number of tied particles in *tied. Collective.
+double largest_tie_separation(const driver::Simulation& sim, std::int64_t* tied = nullptr);
+
 // sqrt(sum (a-b)^2) / sqrt(sum b^2)
 double relative_l2(const std::vector<double>& a, const std::vector<double>& b);
 

@@ -295,10 +295,15 @@ TEST(DeckErrors, BoundaryFixListedTwice) {
   expect_deck_error(deck, {"deck.toml", 18, 18, "boundary.fix", "'x' is listed twice"});
 }
 
+TEST(DeckErrors, SpinCentreWithoutSpin) {
+  const std::string deck = lines(kValidDeck) + "[[initial]]\nbody = \"bar\"\ncenter = [0, 0, 0]\n";
+  expect_deck_error(deck, {"deck.toml", 18, 10, "initial.center", "give angular_velocity too"});
+}
+
 TEST(DeckErrors, InitialSetsNothing) {
   const std::string deck = lines(kValidDeck) + "[[initial]]\nbody = \"bar\"\n";
   expect_deck_error(deck,
-                    {"deck.toml", 16, 1, "initial.internal_energy", "give internal_energy and/or velocity"});
+                    {"deck.toml", 16, 1, "initial.internal_energy", "give internal_energy, velocity and/or angular_velocity"});
 }
 
 TEST(DeckErrors, DetonationOfABodyThatIsNotAnExplosive) {

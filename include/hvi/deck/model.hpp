@@ -303,7 +303,23 @@ struct Initial {
   std::optional<Shape> region;
   std::optional<double> internal_energy; // J in total, shared by mass among the items inside
   std::optional<Vec3> velocity;          // overrides the body's velocity inside the region
+  // A spin: omega x (x - center) is added to the velocity of the items inside (rad/s, m).
+  std::optional<Vec3> angular_velocity;
+  Vec3 center{0, 0, 0};
   SourceLocation where;
+
+  // The velocity this entry gives an item at x whose velocity is v (when it is inside the region).
+  Vec3 velocity_at(const double* x, const Vec3& v) const {
+    Vec3 out = velocity.value_or(v);
+    if (angular_velocity) {
+      const Vec3& w = *angular_velocity;
+      const double r[3] = {x[0] - center[0], x[1] - center[1], x[2] - center[2]};
+      out[0] += w[1] * r[2] - w[2] * r[1];
+      out[1] += w[2] * r[0] - w[0] * r[2];
+      out[2] += w[0] * r[1] - w[1] * r[0];
+    }
+    return out;
+  }
 };
 
 // ---------------------------------------------------------------- analysis

@@ -13,6 +13,7 @@
 // The lumped masses are assembled the same way once, at setup.
 #include <mpi.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -38,6 +39,14 @@ struct NodeContactTerm {
   std::int64_t row = 0;
   std::int64_t key = 0;
   double force[3]{};
+  double mass = 0.0;      // ties: the share of the tied particle's mass
+  std::int32_t body = -1; // ties: the tied particle's body
+};
+
+// An exposed face of an FE body: its segment id (6 element id + face) and corner positions.
+struct ExposedFace {
+  std::int64_t id = 0;
+  std::array<double, 12> x{};
 };
 
 class FemDomain {
@@ -66,6 +75,24 @@ class FemDomain {
   // rank's terms for each node, added in key order from 0, the same bits on any partition (a plain
   // scatter and halo sum would group them by rank). Collective.
   void set_contact_forces(std::span<const NodeContactTerm> terms);
+  // Ties (fem_domain_ties.cpp, driver/ties.hpp). The exposed faces of this rank's active elements
+  // of FE body `body`, at t^n.
+  std::vector<ExposedFace> exposed_faces(int body) const;
+  // The rank owning element `id` (every rank knows every element's owner: 4 bytes per element).
+  int element_owner(std::uint64_t id) const { return element_owner_[id]; }
+  // The row of owned element `id`, -1 when this rank does not own it.
+  std::int64_t element_row(std::uint64_t id) const;
+  bool eroded(std::size_t row) const { return elements_.u8(elements_.col.eroded)[row] != 0; }
+  // The node rows (owned or ghost) of face `face` of owned element `row`, and their positions.
+  std::array<std::int32_t, 4> face_rows(std::size_t row, int face) const;
+  std::array<double, 12> face_corners(std::size_t row, int face) const;
+  // The tie terms (force, mass share, body) onto the owned nodes: tie_force, tied_mass and
+  // tied_body are the sums of every rank's terms for each node in key order (the same bits on any
+  // partition). Collective.
+  void set_tie_terms(std::span<const NodeContactTerm> terms);
+  // Owner -> ghost positions (after the drift, for the tied particles to follow). Collective.
+  void refresh_ghost_positions() { halo_.bcast(nodes_.table, {nodes_.col.position}); }
+
   // The slaves' engaged depths and sticks (node_to_segment.hpp), per local node row.
   std::span<double> contact_depth() { return nodes_.f64(nodes_.col.contact_depth); }
   std::span<double> contact_stick() { return nodes_.f64(nodes_.col.contact_stick); }
@@ -128,6 +155,8 @@ class FemDomain {
   // Collective: every rank's newly eroded elements (local_ids) exposes the faces across them.
   void hear_of_erosion(const std::vector<std::int64_t>& local_ids);
   void rebuild_surface();
+  // Every rank's terms for the owned nodes, in (row, key) order (contact and tie terms). Collective.
+  std::vector<NodeContactTerm> terms_on_owners(std::span<const NodeContactTerm> terms) const;
 
   const deck::Model& model_;
   std::span<const material::MaterialModel> materials_;
@@ -143,6 +172,7 @@ class FemDomain {
   parallel::CornerSumPlan corner_sum_;
   std::vector<double> interface_force_;
   std::vector<std::int64_t> node_file_row_;
+  std::vector<std::int32_t> element_owner_;  // per global element id
   std::vector<double> velocity_at_step_;
   std::vector<double> energy_before_;          // element internal energies before the pass
   std::vector<std::uint8_t> eroded_before_;    // and erosion flags
@@ -158,6 +188,8 @@ class FemDomain {
   // the owned nodes on them.
   bool has_contact_ = false, surface_built_ = false;
   std::vector<std::uint8_t> contact_body_;
+  bool has_faces_ = false;  // face_across_ is known (contact or ties)
+  bool has_ties_ = false;   // some tied pair ties particles to an FE body
   std::vector<std::int64_t> face_across_;
   std::vector<std::uint8_t> across_eroded_;
   std::vector<std::pair<std::int64_t, std::int64_t>> watched_;

@@ -5,8 +5,8 @@
 //          between them (everything reported at t^n is taken at v^n), prescribed velocity
 //          components held by an impulse whose work is booked;
 //   drift: x^{n+1} = x^n + dt^{n+1/2} v^{n+1/2}.
-// a^n = acceleration + (force + wall force + coupling force) / (mass + tied mass), from whichever of
-// those spans a set has. Rows that follow other points (tied particles, which move with their
+// a^n = acceleration + (force + wall force + coupling force + tie force) / (mass + tied mass), from
+// whichever of those spans a set has. Rows that follow other points (tied particles, which move with their
 // segment) are neither kicked nor drifted here, and their inertia is counted on the nodes they are
 // tied to. Pure: no MPI; the caller reduces the sums.
 #include <cstddef>
@@ -28,7 +28,8 @@ struct PointSet {
   std::span<const double> acceleration;        // [3 n] per unit mass (SPH pair forces); empty: none
   std::span<const double> force;               // [3 n] element forces; empty: none
   std::span<const double> wall_force;          // [3 n]; empty: none
-  std::span<const double> coupling_force;      // [3 n] contact and tie forces; empty: none
+  std::span<const double> coupling_force;      // [3 n] penalty contact forces; empty: none
+  std::span<const double> tie_force;           // [3 n] nodes: the tied particles' forces; empty: none
   std::span<const std::uint8_t> fix_mask;      // [n] bit c: component c prescribed
   std::span<const double> fix_velocity;        // [3 n]
   std::span<const std::int32_t> body;          // [n]

@@ -25,6 +25,7 @@
 #include "hvi/driver/point_integrator.hpp"
 #include "hvi/driver/segment_contact.hpp"
 #include "hvi/driver/step_sums.hpp"
+#include "hvi/driver/ties.hpp"
 #include "hvi/driver/time_step.hpp"
 #include "hvi/material/material_model.hpp"
 #include "hvi/parallel/decomposition.hpp"
@@ -55,7 +56,7 @@ struct EnergyLedger {
   // absolute floor (energy_floor), so that a model at rest does not divide round-off by round-off.
   double scale = 0.0;
   std::vector<double> body_hourglass;  // hourglass_energy per body index (its sum is the total)
-  double tie_work = 0.0;       // time integral of StepSums::tie_power_mismatch (ties: should stay ~0)
+  double tie_work = 0.0;       // work the tied particles' forces did on the nodes so far (J)
 };
 
 struct ErodedElements {
@@ -76,7 +77,12 @@ struct Totals {
   std::array<double, 3> angular_momentum{0, 0, 0};  // about the origin
   double mass = 0.0;
   double energy_error = 0.0;   // (total - initial_total) / scale
-  double tie_work = 0.0;       // EnergyLedger::tie_work at t^n
+  // Ties: the work their forces have done on the FE nodes up to t^n (the energy carried across),
+  // per tied pair (TieCoupling::pairs()) the force on the FE body from the SPH body, and how many
+  // tied particles have been released by erosion so far.
+  double tie_work = 0.0;
+  std::vector<std::array<double, 3>> tie_force;
+  std::int64_t ties_released = 0;
   std::vector<double> wall_force;  // per [[wall]], N
   // Per penalty pair (contact_pairs(): segment and particle contact, in deck order): the force on
   // its first body from its second (N), at t^n.
@@ -134,6 +140,10 @@ class Simulation {
 
   // The penalty pairs, segment and particle contact, in deck order (Totals::pair_force).
   std::vector<deck::ContactPair> contact_pairs() const;
+  // The tied pairs (SPH body first) and how many particles each tied at t = 0 (empty after a
+  // restart); nullptr without ties.
+  const TieCoupling* ties() const { return ties_.get(); }
+  const std::vector<std::int64_t>& tied_counts() const { return tied_counts_; }
 
   // Estimated stable time step of the current state (no relative motion), over all ranks: the
   // bound on the first step of a run (FE: a tenth of the rest-state limit), or with at_rest the step
@@ -164,6 +174,8 @@ class Simulation {
   void calc_wall_forces();
   void calc_segment_contact_forces();
   void calc_particle_contact_forces();
+  // The tied particles' forces and masses onto their faces' nodes (ties.hpp).
+  void transfer_tie_loads();
   // How the SPH lists treat each pair of bodies (route_pairs), and the particle penalty pairs.
   void setup_particle_pairs();
   bool routes_pairs() const { return !particle_pairs_.empty() || drops_pairs_; }
@@ -211,6 +223,10 @@ class Simulation {
   std::vector<deck::ContactPair> particle_pairs_;
   bool drops_pairs_ = false;  // some pair of SPH bodies is "none"
   contact::ParticleContactResult particle_contact_;
+  std::unique_ptr<TieCoupling> ties_;  // null without a tied pair
+  std::vector<std::int64_t> tied_counts_;
+  std::vector<std::uint8_t> tied_rows_;  // [n_owned] 1: tied (the integrator leaves it to its face)
+  std::vector<double> particle_force_;   // [3 n_owned] scratch: the tied particles' forces
   std::vector<double> particle_contact_force_;  // [3 n_total] scratch
   std::vector<double> coupling_force_;  // [3 n_owned] on the particles: contact, from the coupling phase
   // Scratch of calc_segment_contact_forces.

@@ -22,7 +22,8 @@ struct BodySums {
   double unfailed_mass = 0.0;   // of its particles that have not failed, and all its nodes
   Vec3d unfailed_momentum{0, 0, 0};
   // The force the other bodies exert on it (thesis 7.2's surface force): the sum of m a over its
-  // particles (internal pairs cancel) plus the coupling forces (contact) on its points.
+  // particles (internal pairs cancel) plus the contact forces on its points and, on its nodes, the
+  // forces of the particles tied to them.
   Vec3d contact_force{0, 0, 0};
 
   template <class Visit>
@@ -51,9 +52,10 @@ struct StepSums {
   double contact_work_to_step = 0.0, contact_work_after_step = 0.0;
   // Walls: the penalty energy stored at t^n and the friction's power.
   double wall_energy = 0.0, wall_friction_power = 0.0;
-  // Ties (docs/design.md "Tied contact"): the power of the tie forces on the nodes minus their power
-  // on the tied particles' own motion, at t^n; 0 for a tie that transmits work exactly.
-  double tie_power_mismatch = 0.0;
+  // Ties (driver/ties.hpp): the work of the tied particles' forces on the nodes over the two half
+  // kicks (the energy the ties carry into the FE bodies), and how many ties have been released.
+  double tie_work_to_step = 0.0, tie_work_after_step = 0.0;
+  double ties_released = 0.0;
   // Elements: hourglass work of the last pass; eroded elements' mass and frozen energy, their count
   // and their counts by reason (fem::ErosionBits in bit order).
   double hourglass_work = 0.0, eroded_mass = 0.0, eroded_energy = 0.0, eroded_count = 0.0;
@@ -69,7 +71,7 @@ struct StepSums {
     for (double& x : angular_momentum) f(x);
     f(constraint_work_to_step), f(constraint_work_after_step);
     f(contact_work_to_step), f(contact_work_after_step);
-    f(wall_energy), f(wall_friction_power), f(tie_power_mismatch);
+    f(wall_energy), f(wall_friction_power), f(tie_work_to_step), f(tie_work_after_step), f(ties_released);
     f(hourglass_work), f(eroded_mass), f(eroded_energy), f(eroded_count);
     for (double& x : eroded_by_reason) f(x);
     for (BodySums& b : body) b.visit(f);

@@ -16,10 +16,10 @@ struct NodeColumns {
   // State (persistent: migrates with the row, delivered to ghosts, checkpointed)
   int id, body, material, fix_mask;
   int position, velocity, initial_position, fix_velocity, mass, contact_depth, contact_stick;
-  // Per-step scratch: the internal force of the element pass and the coupling force (contact and
-  // ties), summed onto the owner; the mass of the particles tied to the node and their body; the
-  // count of exposed faces at the node
-  int force, coupling_force, tied_mass, tied_body, surface_faces;
+  // Per-step scratch: the internal force of the element pass, the penalty contact force and the
+  // tied particles' force, summed onto the owner; the mass of the particles tied to the node and
+  // their body; the count of exposed faces at the node
+  int force, coupling_force, tie_force, tied_mass, tied_body, surface_faces;
   // The node's row in field outputs (set once by the driver: the distribution never changes)
   int file_row;
 };

@@ -8,8 +8,8 @@
 //   /deck/sources       the deck's files (names and texts), from which the restart rebuilds the model
 //   /driver/schedule    the output/history/checkpoint schedule (opaque text owned by the driver)
 //   attributes on "/":  time, step, dt_prev, dt, external_work, initial_total_energy, energy_scale,
-//                       hourglass_energy (absent from files of older versions: 0), deck_digest,
-//                       ranks, hvi_version
+//                       hourglass_energy, contact_work, contact_time_step, tie_work (absent from
+//                       files of older versions: 0), deck_digest, ranks, hvi_version
 // The file is written as <path>.tmp and renamed once complete, so a checkpoint on disk is never
 // half-written.
 #include <mpi.h>
@@ -34,6 +34,7 @@ struct CheckpointMeta {
   std::vector<double> body_hourglass_energy;  // per body index (attributes hourglass_energy_body_<k>)
   double contact_work = 0.0;        // segment contact: work done so far, and dt_c of 4.2.8
   double contact_time_step = 0.0;
+  double tie_work = 0.0;            // ties: work done on the nodes so far
   std::string digest;
   std::string schedule;
   std::vector<std::pair<std::string, std::string>> sources;

@@ -21,6 +21,9 @@ struct ParticleColumns {
   int mass, spacing, contact_radius, contact_depth, contact_stick, density, smoothing_length, initial_smoothing_length, internal_energy, pressure, stress_dev;
   int plastic_strain, plastic_strain_rate, temperature, damage, plastic_work, critical_work;
   int burn_fraction, lighting_time;
+  // Tie with offset (driver/ties.hpp): 1 + the segment id (6 element + face) the particle is tied
+  // to, 0 when it is free; its local coordinates and offset there; the rank owning that element.
+  int tie_segment, tie_xi, tie_eta, tie_offset, tie_rank;
   // Per-step scratch
   int sound_speed, gradient_correction, pair_stress, acceleration, deformation_gradient, reference_density, velocity_gradient, heating_rate, signal_rate;
   int position_at_build, smoothing_length_at_build;
