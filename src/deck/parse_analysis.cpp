@@ -14,10 +14,17 @@ std::vector<std::string> body_names(const std::vector<Body>& bodies) {
   return names;
 }
 
+// The body a name stands for in an analysis: a hybrid plate's SPH core.
+int analysed_body(const TableReader& entry, std::string_view key, const std::vector<Body>& bodies,
+                  const std::vector<HybridPlate>& hybrids) {
+  const BodyNames names(bodies, hybrids);
+  return names.of(entry, key).front();
+}
+
 }  // namespace
 
 FragmentSettings parse_fragments(const TableReader& fragments, const std::vector<Body>& bodies,
-                                 const std::vector<Material>& materials) {
+                                 const std::vector<Material>& materials, const std::vector<HybridPlate>& hybrids) {
   fragments.reject_unknown_keys({"method", "eps", "min_points", "dust", "skip_failed", "bodies"});
   FragmentSettings settings;
   settings.method = fragments
@@ -31,12 +38,12 @@ FragmentSettings parse_fragments(const TableReader& fragments, const std::vector
       fragments.optional_integer("min_points", Range::closed(1, 1e6)).value_or(settings.min_points));
   settings.dust = static_cast<int>(fragments.optional_integer("dust", Range::closed(0, 1e9)).value_or(settings.dust));
   settings.skip_failed = fragments.optional_bool("skip_failed").value_or(settings.skip_failed);
-  const std::vector<std::string> names = body_names(bodies);
   if (fragments.has("bodies")) {
-    const std::vector<std::string_view> allowed(names.begin(), names.end());
-    for (const std::string& name : fragments.name_list("bodies", allowed))
-      settings.bodies.push_back(static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin()));
+    const BodyNames names(bodies, hybrids);
+    for (const std::string& name : fragments.name_list("bodies", names.allowed()))
+      settings.bodies.push_back(names.of_name(name).front());
     std::sort(settings.bodies.begin(), settings.bodies.end());
+    settings.bodies.erase(std::unique(settings.bodies.begin(), settings.bodies.end()), settings.bodies.end());
     if (settings.bodies.empty()) fragments.fail("bodies", "must name at least one [[body]]");
   } else {
     // Explosive products are a gas, not fragments.
@@ -49,12 +56,13 @@ FragmentSettings parse_fragments(const TableReader& fragments, const std::vector
   return settings;
 }
 
-MetricsSettings parse_metrics(const TableReader& metrics, const std::vector<Body>& bodies) {
+MetricsSettings parse_metrics(const TableReader& metrics, const std::vector<Body>& bodies,
+                              const std::vector<HybridPlate>& hybrids) {
   metrics.reject_unknown_keys({"impactor", "target", "direction"});
   MetricsSettings settings;
   const std::vector<std::string> names = body_names(bodies);
-  if (metrics.has("impactor")) settings.impactor = index_of_name(metrics, "impactor", names, "[[body]]");
-  if (metrics.has("target")) settings.target = index_of_name(metrics, "target", names, "[[body]]");
+  if (metrics.has("impactor")) settings.impactor = analysed_body(metrics, "impactor", bodies, hybrids);
+  if (metrics.has("target")) settings.target = analysed_body(metrics, "target", bodies, hybrids);
   if (settings.impactor >= 0 && settings.impactor == settings.target)
     metrics.fail("target", "must be another body than the impactor");
   settings.direction = metrics.optional_direction("direction");

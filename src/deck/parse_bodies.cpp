@@ -75,19 +75,96 @@ Body parse_body(const TableReader& entry, const std::vector<std::string>& materi
   return body;
 }
 
+// A hybrid_plate entry: the SPH core (a cylinder of core_radius through the plate's thickness, on
+// its normal) and the FE ring (the plate_with_hole mesh around it), thesis 4.4.2.
+std::array<Body, 2> expand_hybrid_plate(const TableReader& entry, const std::vector<std::string>& material_names,
+                                        const std::vector<std::string>& body_names) {
+  entry.reject_unknown_keys(
+      {"name", "material", "spacing", "shape", "distribution", "velocity", "element", "hourglass", "method"});
+  if (entry.has("method"))
+    entry.fail("method", "a hybrid_plate is an SPH core and an FE ring (thesis 4.4.2): leave method out");
+  const std::string name = unique_name(entry, "name", body_names);
+  Body core, ring;
+  core.name = name + "_core";
+  ring.name = name + "_ring";
+  for (const std::string& part : {core.name, ring.name})
+    for (const std::string& other : body_names)
+      if (other == part) entry.fail("name", "the hybrid plate's part '" + part + "' is already the name of an earlier body");
+  core.material = ring.material = index_of_name(entry, "material", material_names, "[[material]]");
+  core.spacing = ring.spacing = entry.number("spacing", Range::above(0));
+  ring.shape = parse_hybrid_plate(entry.table("shape"));
+  ring.method = Method::Fem;
+  core.method = Method::Sph;
+  core.shape.kind = ShapeKind::Cylinder;
+  core.shape.radius = ring.shape.hole_radius;
+  core.shape.length = ring.shape.thickness;
+  core.shape.axis = ring.shape.axis;
+  for (int c = 0; c < 3; ++c) core.shape.base[c] = ring.shape.center[c] - 0.5 * ring.shape.thickness * ring.shape.axis[c];
+  core.shape.where = ring.shape.where;
+  core.distribution = entry.optional_choice("distribution", kDistributions).value_or(core.distribution);
+  core.velocity = ring.velocity = entry.optional_vec3("velocity").value_or(core.velocity);
+  ring.element = entry.optional_choice("element", kElementKinds);
+  if (auto hourglass = entry.optional_table("hourglass")) {
+    hourglass->reject_unknown_keys({"kind", "coefficient"});
+    ring.hourglass = hourglass->optional_choice("kind", kHourglassKinds);
+    ring.hourglass_coefficient = hourglass->optional_number("coefficient", Range::at_least(0));
+  }
+  core.where = ring.where = entry.location();
+  for (const Body* body : {&core, &ring}) {
+    const auto [dimension, what] = smallest_dimension(body->shape);
+    if (body->spacing > dimension)
+      entry.fail("spacing", "spacing " + format_number(body->spacing) + " is larger than " + what + " (" +
+                                format_number(dimension) + ")");
+  }
+  return {core, ring};
+}
+
 }  // namespace
 
-std::vector<Body> parse_bodies(const TableReader& deck, const std::vector<Material>& materials) {
+std::vector<Body> parse_bodies(const TableReader& deck, const std::vector<Material>& materials,
+                               std::vector<HybridPlate>& hybrids) {
   std::vector<std::string> material_names;
   for (const Material& material : materials) material_names.push_back(material.name);
 
   std::vector<Body> bodies;
-  std::vector<std::string> body_names;
+  std::vector<std::string> body_names;  // bodies and hybrid plates: every name is taken once
   for (const TableReader& entry : deck.array_of_tables("body")) {
+    const auto shape = entry.optional_table("shape");
+    if (shape && shape->has("kind") && shape->string("kind") == "hybrid_plate") {
+      const std::array<Body, 2> parts = expand_hybrid_plate(entry, material_names, body_names);
+      HybridPlate hybrid{entry.string("name"), static_cast<int>(bodies.size()), static_cast<int>(bodies.size()) + 1,
+                         entry.location()};
+      for (const Body& part : parts) {
+        bodies.push_back(part);
+        body_names.push_back(part.name);
+      }
+      body_names.push_back(hybrid.name);
+      hybrids.push_back(hybrid);
+      continue;
+    }
     bodies.push_back(parse_body(entry, material_names, body_names));
     body_names.push_back(bodies.back().name);
   }
   return bodies;
+}
+
+BodyNames::BodyNames(const std::vector<Body>& bodies, const std::vector<HybridPlate>& hybrids) {
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    names.push_back(bodies[b].name);
+    parts.push_back({static_cast<int>(b)});
+  }
+  for (const HybridPlate& hybrid : hybrids) {
+    names.push_back(hybrid.name);
+    parts.push_back({hybrid.core, hybrid.ring});
+  }
+}
+
+const std::vector<int>& BodyNames::of(const TableReader& entry, std::string_view key) const {
+  return parts[index_of_name(entry, key, names, "[[body]]")];
+}
+
+const std::vector<int>& BodyNames::of_name(const std::string& name) const {
+  return parts[std::find(names.begin(), names.end(), name) - names.begin()];
 }
 
 }  // namespace hvi::deck::detail

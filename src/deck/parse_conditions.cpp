@@ -34,30 +34,29 @@ std::vector<Wall> parse_walls(const TableReader& deck) {
   return walls;
 }
 
-std::vector<Boundary> parse_boundaries(const TableReader& deck, const std::vector<Body>& bodies) {
-  const std::vector<std::string> body_names = names_of(bodies);
+std::vector<Boundary> parse_boundaries(const TableReader& deck, const BodyNames& names) {
   std::vector<Boundary> boundaries;
   for (const TableReader& entry : deck.array_of_tables("boundary")) {
     entry.reject_unknown_keys({"body", "region", "fix", "velocity"});
     Boundary boundary;
-    boundary.body = index_of_name(entry, "body", body_names, "[[body]]");
     boundary.region = optional_region(entry);
     for (const std::string& axis : entry.name_list("fix", {"x", "y", "z"}))
       boundary.fix[axis[0] - 'x'] = true;
     boundary.velocity = entry.optional_vec3("velocity").value_or(boundary.velocity);
     boundary.where = entry.location();
-    boundaries.push_back(std::move(boundary));
+    for (const int body : names.of(entry, "body")) {
+      boundary.body = body;
+      boundaries.push_back(boundary);
+    }
   }
   return boundaries;
 }
 
-std::vector<Initial> parse_initials(const TableReader& deck, const std::vector<Body>& bodies) {
-  const std::vector<std::string> body_names = names_of(bodies);
+std::vector<Initial> parse_initials(const TableReader& deck, const BodyNames& names) {
   std::vector<Initial> initials;
   for (const TableReader& entry : deck.array_of_tables("initial")) {
     entry.reject_unknown_keys({"body", "region", "internal_energy", "velocity", "angular_velocity", "center"});
     Initial initial;
-    initial.body = index_of_name(entry, "body", body_names, "[[body]]");
     initial.region = optional_region(entry);
     initial.internal_energy = entry.optional_number("internal_energy", Range::at_least(0));
     initial.velocity = entry.optional_vec3("velocity");
@@ -69,7 +68,10 @@ std::vector<Initial> parse_initials(const TableReader& deck, const std::vector<B
       entry.fail_here("internal_energy",
                       entry.what() + " sets nothing: give internal_energy, velocity and/or angular_velocity");
     initial.where = entry.location();
-    initials.push_back(std::move(initial));
+    for (const int body : names.of(entry, "body")) {
+      initial.body = body;
+      initials.push_back(initial);
+    }
   }
   return initials;
 }

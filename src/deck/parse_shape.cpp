@@ -9,13 +9,14 @@ namespace hvi::deck::detail {
 
 namespace {
 
-// The hybrid and perforated plates of thesis 4.4.2 and chapter 9 are in the deck contract but not
-// generated yet. plate_with_hole and mesh_file are hexahedral meshes (geometry/hex_mesh_*.hpp).
+// plate_with_hole and mesh_file are hexahedral meshes (geometry/hex_mesh_*.hpp). A hybrid_plate is
+// not a shape of one body: parse_bodies.cpp expands it into an SPH core and an FE ring
+// (parse_hybrid_plate below).
 const std::vector<Option<ShapeKind>> kBodyShapes = {
     {"box", ShapeKind::Box},           {"cylinder", ShapeKind::Cylinder},
     {"sphere", ShapeKind::Sphere},     {"revolved", ShapeKind::Revolved},
     {"plate_with_hole", ShapeKind::PlateWithHole}, {"mesh_file", ShapeKind::MeshFile},
-    {"hybrid_plate", std::nullopt},    {"perforated_plate", std::nullopt}};
+    {"perforated_plate", std::nullopt}};
 const std::vector<Option<MeshFormat>> kMeshFormats = {{"gmsh", MeshFormat::Gmsh}, {"lsdyna", MeshFormat::LsDyna}};
 // A region ([[boundary]], [[initial]]) is one of the simple solids.
 const std::vector<Option<ShapeKind>> kRegionShapes = {
@@ -106,9 +107,10 @@ void parse_revolved(const TableReader& r, Shape& shape) {
   shape.axis = r.optional_direction("axis").value_or(shape.axis);
 }
 
-// A rectangular plate with a central hole (thesis 4.4.2), meshed with a bias towards the edges.
-void parse_plate_with_hole(const TableReader& r, Shape& shape) {
-  r.reject_unknown_keys({"kind", "size", "thickness", "hole_radius", "center", "normal", "bias", "radial_elements",
+// A rectangular plate with a central hole (thesis 4.4.2), meshed with a bias towards the edges; the
+// hole's radius is read from `hole_key` (a hybrid plate's core_radius).
+void parse_plate_with_hole(const TableReader& r, Shape& shape, std::string_view hole_key = "hole_radius") {
+  r.reject_unknown_keys({"kind", "size", "thickness", hole_key, "center", "normal", "bias", "radial_elements",
                          "layers"});
   const auto size = r.optional_numbers<2>("size");
   if (!size) r.fail_missing("size");
@@ -118,9 +120,9 @@ void parse_plate_with_hole(const TableReader& r, Shape& shape) {
   shape.size = *size;
   shape.thickness = r.number("thickness", Range::above(0));
   const double half_side = 0.5 * std::min(shape.size[0], shape.size[1]);
-  shape.hole_radius = r.number("hole_radius", Range::above(0));
+  shape.hole_radius = r.number(hole_key, Range::above(0));
   if (!(shape.hole_radius < half_side))
-    r.fail("hole_radius", "must be smaller than half the plate's smaller side (" + format_number(half_side) +
+    r.fail(hole_key, "must be smaller than half the plate's smaller side (" + format_number(half_side) +
                               "), got " + format_number(shape.hole_radius));
   shape.center = r.optional_vec3("center").value_or(shape.center);
   shape.axis = r.optional_direction("normal").value_or(shape.axis);
@@ -151,12 +153,21 @@ void parse_mesh_file(const TableReader& r, Shape& shape) {
 
 }  // namespace
 
+Shape parse_hybrid_plate(const TableReader& r) {
+  Shape ring;
+  ring.kind = ShapeKind::PlateWithHole;
+  ring.where = r.location();
+  parse_plate_with_hole(r, ring, "core_radius");
+  return ring;
+}
+
 Shape parse_shape(const TableReader& r, ShapeUse use) {
   // A misspelt 'kind' is checked against every shape key so that it gets its hint.
   if (!r.has("kind"))
     r.reject_unknown_keys(
         {"kind", "min", "max", "radius", "length", "base", "axis", "inner_radius", "center", "profile", "size",
-         "thickness", "hole_radius", "normal", "bias", "radial_elements", "layers", "file", "format", "grading"});
+         "thickness", "hole_radius", "normal", "bias", "radial_elements", "layers", "file", "format", "grading",
+         "core_radius"});
   Shape shape;
   shape.kind = r.choice("kind", use == ShapeUse::Body ? kBodyShapes : kRegionShapes);
   shape.where = r.location();

@@ -45,15 +45,17 @@ Model parse_deck(const std::string& path, const FileReader& read, const ParseOpt
   if (auto sph = deck.optional_table("sph")) model.sph = parse_sph(*sph);
   if (auto fem = deck.optional_table("fem")) model.fem = parse_fem(*fem);
   model.materials = parse_materials(deck, files);
-  model.bodies = parse_bodies(deck, model.materials);
+  model.bodies = parse_bodies(deck, model.materials, model.hybrids);
+  const BodyNames names(model.bodies, model.hybrids);
   model.walls = parse_walls(deck);
-  model.contacts = parse_contacts(deck, model.bodies, model.materials, model.sph);
-  model.boundaries = parse_boundaries(deck, model.bodies);
-  model.initials = parse_initials(deck, model.bodies);
+  model.contacts = parse_contacts(deck, model.bodies, model.materials, model.sph, model.hybrids);
+  model.boundaries = parse_boundaries(deck, names);
+  model.initials = parse_initials(deck, names);
   model.detonations = parse_detonations(deck, model.bodies, model.materials);
   if (auto fragments = deck.optional_table("fragments"))
-    model.fragments = parse_fragments(*fragments, model.bodies, model.materials);
-  if (auto metrics = deck.optional_table("metrics")) model.metrics = parse_metrics(*metrics, model.bodies);
+    model.fragments = parse_fragments(*fragments, model.bodies, model.materials, model.hybrids);
+  if (auto metrics = deck.optional_table("metrics"))
+    model.metrics = parse_metrics(*metrics, model.bodies, model.hybrids);
   model.sources = files.sources();
   return model;
 }

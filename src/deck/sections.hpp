@@ -47,28 +47,48 @@ void validate_material_combination(const TableReader& material, const Material& 
 // ---------------------------------------------------------------- parse_shape.cpp
 enum class ShapeUse { Body, Region };  // a region ([[boundary]], [[initial]]) is a box, cylinder or sphere
 Shape parse_shape(const TableReader& shape, ShapeUse use);
+// The FE ring of a hybrid_plate table (a plate_with_hole whose hole is the SPH core: core_radius).
+Shape parse_hybrid_plate(const TableReader& shape);
 // The shape's thinnest extent and what it is ("the box's shortest edge"), for the spacing check.
 std::pair<double, std::string> smallest_dimension(const Shape& shape);
 
 // ---------------------------------------------------------------- parse_bodies.cpp
-std::vector<Body> parse_bodies(const TableReader& deck, const std::vector<Material>& materials);
+// Every [[body]], a hybrid_plate expanded into its core and ring (listed in `hybrids`).
+std::vector<Body> parse_bodies(const TableReader& deck, const std::vector<Material>& materials,
+                               std::vector<HybridPlate>& hybrids);
+// The bodies a name stands for: a body, or a hybrid plate's core and ring. Names and lookups for
+// the entries that refer to bodies.
+struct BodyNames {
+  std::vector<std::string> names;        // bodies, then hybrid plates
+  std::vector<std::vector<int>> parts;   // per name, its body indices
+  BodyNames(const std::vector<Body>& bodies, const std::vector<HybridPlate>& hybrids);
+  // The body indices named by the value of `key`, an error with a hint when none is.
+  const std::vector<int>& of(const TableReader& entry, std::string_view key) const;
+  std::vector<std::string_view> allowed() const { return {names.begin(), names.end()}; }
+  const std::vector<int>& of_name(const std::string& name) const;
+};
 
 // ---------------------------------------------------------------- parse_conditions.cpp
 std::vector<Wall> parse_walls(const TableReader& deck);
 // The contact pairs: every pair of bodies of which one is FE, with [[contact]] entries applied.
 std::vector<ContactPair> parse_contacts(const TableReader& deck, const std::vector<Body>& bodies,
-                                        const std::vector<Material>& materials, const SphSettings& sph);
-std::vector<Boundary> parse_boundaries(const TableReader& deck, const std::vector<Body>& bodies);
-std::vector<Initial> parse_initials(const TableReader& deck, const std::vector<Body>& bodies);
+                                        const std::vector<Material>& materials, const SphSettings& sph,
+                                        const std::vector<HybridPlate>& hybrids);
+// A [[boundary]] or [[initial]] naming a hybrid plate applies to both its parts (one entry each).
+std::vector<Boundary> parse_boundaries(const TableReader& deck, const BodyNames& names);
+std::vector<Initial> parse_initials(const TableReader& deck, const BodyNames& names);
 // [[detonation]] entries: the body must be made of an explosive (a material with [explosive]).
 std::vector<Detonation> parse_detonations(const TableReader& deck, const std::vector<Body>& bodies,
                                           const std::vector<Material>& materials);
 
 // ---------------------------------------------------------------- parse_analysis.cpp
 // [fragments]: without `bodies`, every body whose material is not an explosive.
+// A hybrid plate stands for its SPH core in both (the fragments are particles; the crater and the
+// bulge are the core's).
 FragmentSettings parse_fragments(const TableReader& fragments, const std::vector<Body>& bodies,
-                                 const std::vector<Material>& materials);
-MetricsSettings parse_metrics(const TableReader& metrics, const std::vector<Body>& bodies);
+                                 const std::vector<Material>& materials, const std::vector<HybridPlate>& hybrids);
+MetricsSettings parse_metrics(const TableReader& metrics, const std::vector<Body>& bodies,
+                              const std::vector<HybridPlate>& hybrids);
 
 // ---------------------------------------------------------------- entry_names.cpp
 // The value of `key` (a string, not empty), which must not name an earlier entry of `taken`.

@@ -112,6 +112,10 @@ void print_model_summary(const deck::Model& model, const Simulation& sim) {
                   total[0], elements, total[1], total[2], total[3], total[4], total[5]));
   log_info(format("estimated time step %.3e s (cfl %.2f SPH, %.2f FE): about %.0f steps to end_time %.3e s", dt,
                   model.effective_cfl(), model.fem_cfl(), std::ceil(model.run.end_time / dt), model.run.end_time));
+  for (const deck::HybridPlate& hybrid : model.hybrids)
+    log_info(format("  hybrid plate %s: SPH core %s (radius %g m through the plate) tied to FE ring %s (plate_with_hole)",
+                    hybrid.name.c_str(), model.bodies[hybrid.core].name.c_str(),
+                    model.bodies[hybrid.core].shape.radius, model.bodies[hybrid.ring].name.c_str()));
   for (const deck::ContactPair& pair : model.contacts) log_info("  " + describe_contact(model, pair));
   log_info("output folder: " + model.output.dir);
 }

@@ -146,7 +146,7 @@ TEST(DeckContact, ErrorsNameLineColumnAndKey) {
   expect_error("[[contact]]\nbodies = [\"sphere\", \"plate\"]\nkind = \"kernel\"\n", 36, 8, "contact.kind",
                "not both SPH bodies");
   expect_error("[[contact]]\nbodies = [\"sphere\", \"witness\"]\nkind = \"tied\"\n", 36, 8, "contact.kind",
-               "name one of each");
+               "not one of each");
   expect_error("[[contact]]\nbodies = [\"sphere\", \"plate\"]\ncontact_distance = 1.0\n", 36, 20,
                "contact.contact_distance", "two SPH bodies only");
   expect_error("[[contact]]\nbodies = [\"sphere\", \"witness\"]\ncontact_distance = 3.0\n", 36, 20,

@@ -236,6 +236,17 @@ struct Body {
   SourceLocation where;
 };
 
+// A hybrid plate (thesis 4.4.2, [[body]] shape kind "hybrid_plate"): one deck entry expanded into an
+// SPH core (a cylinder of core_radius through the plate, body "<name>_core") and an FE ring
+// around it (the plate_with_hole bias mesh, "<name>_ring"), tied together ([[contact]] kind tied).
+// Entries that name the plate apply to both parts (boundaries, initial conditions, contact) or to
+// its core (fragments, metrics target).
+struct HybridPlate {
+  std::string name;
+  int core = -1, ring = -1;              // body indices
+  SourceLocation where;
+};
+
 // ---------------------------------------------------------------- boundary and initial conditions
 struct Wall {
   Vec3 point{0, 0, 0};
@@ -355,6 +366,7 @@ struct Model {
   FemSettings fem;
   std::vector<Material> materials;
   std::vector<Body> bodies;
+  std::vector<HybridPlate> hybrids;      // the hybrid plates the bodies came from
   std::vector<Wall> walls;
   std::vector<ContactPair> contacts;     // resolved: every pair of bodies (and self-contacts), in
                                          // (first, second) order
