@@ -35,6 +35,10 @@ std::string describe_erosion(const ErodedElements& eroded) {
 std::vector<std::string> closing_report(const deck::Model& model, const Totals& totals) {
   std::vector<std::string> lines;
   if (totals.eroded_elements.total > 0) lines.push_back(describe_erosion(totals.eroded_elements));
+  if (totals.ties_released > 0)
+    lines.push_back(std::to_string(totals.ties_released) +
+                    (totals.ties_released == 1 ? " tied particle was" : " tied particles were") +
+                    " released when the element of its face eroded");
   std::vector<std::size_t> fem_bodies;  // with hourglass control
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     if (model.bodies[b].method != deck::Method::Fem) continue;

@@ -216,6 +216,7 @@ class Outputs {
     meta.contact_work = sim.ledger().contact_work;
     meta.contact_time_step = sim.ledger().contact_time_step;
     meta.tie_work = sim.ledger().tie_work;
+    meta.ties_released = sim.ties_released();
     meta.digest = digest;
     meta.sources = sim.model().sources;
     meta.schedule = schedule_.encode();
@@ -393,13 +394,13 @@ void run(const RunOptions& options, MPI_Comm comm) {
                  "follow the deformation there (B-bar elements invert at a Gauss point first); eroded_mass "
                  "in history.csv counts their mass");
       }
-      // A tied particle whose face's element eroded moves on its own from then on.
-      if (sim.totals().ties_released > released_reported) {
-        const std::int64_t n = sim.totals().ties_released - released_reported;
+      // A tied particle whose face's element eroded moves on its own from then on: said when it
+      // first happens, then each time the count has doubled, and in the closing report.
+      if (sim.totals().ties_released >= std::max<std::int64_t>(1, 2 * released_reported)) {
         released_reported = sim.totals().ties_released;
         log_info("at step " + std::to_string(clock.step) + ", t " + format_seconds(clock.time) + ": " +
-                 std::to_string(n) + (n == 1 ? " tied particle" : " tied particles") +
-                 " released (the element of its face eroded), " + std::to_string(released_reported) + " so far");
+                 std::to_string(released_reported) + (released_reported == 1 ? " tied particle" : " tied particles") +
+                 " released so far (the element of its face eroded: it moves on its own from then on)");
       }
       if (model.run.energy_error_limit > 0.0 && std::abs(sim.totals().energy_error) > model.run.energy_error_limit)
         throw NumericalError("the relative energy error " + std::to_string(sim.totals().energy_error) +

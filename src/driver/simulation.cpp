@@ -51,8 +51,10 @@ Simulation::Simulation(const deck::Model& model, MPI_Comm comm, const std::strin
   if (std::any_of(model_.contacts.begin(), model_.contacts.end(),
                   [](const deck::ContactPair& p) { return p.kind == deck::ContactKind::Tied; })) {
     ties_ = std::make_unique<TieCoupling>(model_, comm_);
-    if (checkpoint)
+    if (checkpoint) {
       ties_->locate_segments(particles_, *fem_);
+      if (rank_ == 0) ties_->set_released(restored_ties_released_);
+    }
     else
       tied_counts_ = ties_->tie_particles(particles_, *fem_);
   }
@@ -77,8 +79,15 @@ void Simulation::restore(const std::string& checkpoint) {
   if (io::checkpoint_has_group(checkpoint, comm_, "mesh_elements"))
     fem_ = std::make_unique<FemDomain>(model_, materials_, comm_, checkpoint);
   clock_ = {meta.time, meta.step, meta.dt_prev, meta.dt};
+  restored_ties_released_ = meta.ties_released;
   ledger_ = {meta.external_work,        meta.hourglass_energy, meta.contact_work,          meta.contact_time_step,
              meta.initial_total_energy, meta.energy_scale,     meta.body_hourglass_energy, meta.tie_work};
+}
+
+std::int64_t Simulation::ties_released() const {
+  long long local = ties_ ? static_cast<long long>(ties_->released()) : 0, global = 0;
+  MPI_Allreduce(&local, &global, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+  return global;
 }
 
 std::int64_t Simulation::global_particle_count() const {

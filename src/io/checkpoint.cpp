@@ -102,6 +102,7 @@ void write_checkpoint(const std::string& path, MPI_Comm comm, const std::vector<
     file.write_attribute("/", "contact_work", meta.contact_work);
     file.write_attribute("/", "contact_time_step", meta.contact_time_step);
     file.write_attribute("/", "tie_work", meta.tie_work);
+    file.write_attribute("/", "ties_released", meta.ties_released);
     file.write_attribute("/", "deck_digest", meta.digest);
     file.write_attribute("/", "ranks", size);
     file.write_attribute("/", "hvi_version", std::string(HVI_VERSION));
@@ -145,7 +146,10 @@ CheckpointMeta read_checkpoint_meta(const std::string& path, MPI_Comm comm) {
     meta.contact_work = file.read_attribute_double("/", "contact_work");
     meta.contact_time_step = file.read_attribute_double("/", "contact_time_step");
   }
-  if (file.has_attribute("/", "tie_work")) meta.tie_work = file.read_attribute_double("/", "tie_work");
+  if (file.has_attribute("/", "tie_work")) {
+    meta.tie_work = file.read_attribute_double("/", "tie_work");
+    meta.ties_released = file.read_attribute_int64("/", "ties_released");
+  }
   meta.digest = file.read_attribute_string("/", "deck_digest");
   meta.sources = decode_sources(file.read_blob("/deck/sources"));
   meta.schedule = file.read_blob("/driver/schedule");

@@ -144,6 +144,9 @@ class Simulation {
   // restart); nullptr without ties.
   const TieCoupling* ties() const { return ties_.get(); }
   const std::vector<std::int64_t>& tied_counts() const { return tied_counts_; }
+  // The tied particles released so far, up to the last drift (Totals has them up to the last
+  // kick). Collective.
+  std::int64_t ties_released() const;
 
   // Estimated stable time step of the current state (no relative motion), over all ranks: the
   // bound on the first step of a run (FE: a tenth of the rest-state limit), or with at_rest the step
@@ -225,6 +228,7 @@ class Simulation {
   contact::ParticleContactResult particle_contact_;
   std::unique_ptr<TieCoupling> ties_;  // null without a tied pair
   std::vector<std::int64_t> tied_counts_;
+  std::int64_t restored_ties_released_ = 0;  // from the checkpoint
   std::vector<std::uint8_t> tied_rows_;  // [n_owned] 1: tied (the integrator leaves it to its face)
   std::vector<double> particle_force_;   // [3 n_owned] scratch: the tied particles' forces
   std::vector<double> particle_contact_force_;  // [3 n_total] scratch

@@ -53,8 +53,9 @@ class TieCoupling {
   // Per tied pair: the force on the FE body from the SPH body through the ties found by this
   // rank's last transfer() (sum over ranks for the total).
   const std::vector<std::array<double, 3>>& pair_force() const { return pair_force_; }
-  // Particles this rank has released so far.
+  // Particles this rank has released so far (a restart puts the run's count on rank 0).
   std::int64_t released() const { return released_; }
+  void set_released(std::int64_t count) { released_ = count; }
 
   // 1 for the owned rows that are tied (what the integrator must not move), from the columns.
   static void tied_rows(const sph::ParticleSet& particles, std::vector<std::uint8_t>& tied);

@@ -35,6 +35,7 @@ struct CheckpointMeta {
   double contact_work = 0.0;        // segment contact: work done so far, and dt_c of 4.2.8
   double contact_time_step = 0.0;
   double tie_work = 0.0;            // ties: work done on the nodes so far
+  std::int64_t ties_released = 0;   // ties: particles released by erosion so far
   std::string digest;
   std::string schedule;
   std::vector<std::pair<std::string, std::string>> sources;
