@@ -42,7 +42,7 @@ if(HVI_NATIVE)
   add_compile_options(-march=native)
 endif()
 
-# The library: every layer under src/ (DESIGN.md). app/main.cpp is the executable only.
+# The library: every layer under src/ (docs/design.md). app/main.cpp is the executable only.
 file(GLOB_RECURSE HVI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 list(FILTER HVI_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 add_library(hvi_lib STATIC ${HVI_SOURCES})

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Energies and momentum of a run against time, from its history.csv (OUTPUT.md).
+"""Energies and momentum of a run against time, from its history.csv (docs/output.md).
 
 Usage: scripts/plot_history.py HISTORY.csv [OUT.png]
 

@@ -1,4 +1,4 @@
-# Tests at three levels (STYLE.md 9): unit/ (one process), mpi/ (declared rank counts),
+# Tests at three levels (docs/design.md "Code style"): unit/ (one process), mpi/ (declared rank counts),
 # integration/ (the hvi executable on decks). Benchmarks in bench/ are built, not run by ctest.
 find_package(GTest REQUIRED)
 

@@ -18,7 +18,7 @@ const std::string kPosition = "/particles/position", kMass = "/particles/mass", 
 void check_shape(const io::H5File& file, const std::string& dataset, std::int64_t rows, int components) {
   if (file.rows(dataset) != rows || file.components(dataset) != components)
     throw InputError({file.path(), 0, 0}, "", "dataset '" + dataset + "' should have " + std::to_string(rows) + " rows of " +
-                     std::to_string(components) + (components == 1 ? " value" : " values") + " (OUTPUT.md)");
+                     std::to_string(components) + (components == 1 ? " value" : " values") + " (docs/output.md)");
 }
 
 // Rows are read in chunks straight into the table's column: a whole-block read would first fill a

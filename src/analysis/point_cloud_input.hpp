@@ -1,5 +1,5 @@
 #pragma once
-// The inputs of `hvi fragments` (DESIGN.md "Command line"): an hvi field output (.h5, OUTPUT.md
+// The inputs of `hvi fragments` (docs/design.md "Command line"): an hvi field output (.h5, docs/output.md
 // /particles/*) or a CSV point cloud with the header x,y,z,mass[,vx,vy,vz]. Every rank reads its
 // own block of rows (HDF5) or of bytes (CSV), so reading scales with the ranks like the rest.
 // Errors are agreed on by all ranks and thrown everywhere as hvi::InputError naming the file (and,

@@ -1,4 +1,4 @@
-// hvi: the command line (DESIGN.md "Command line"). Exit codes: 0 ok, 1 other failure, 2 bad input,
+// hvi: the command line (docs/design.md "Command line"). Exit codes: 0 ok, 1 other failure, 2 bad input,
 // 3 numerical failure. Every rank takes the same decision, so no rank is left waiting.
 #include <mpi.h>
 #include <petscsys.h>

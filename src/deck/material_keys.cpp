@@ -1,4 +1,4 @@
-// The keys of one material (DECK.md "A material file"): density, [elastic], [eos], [strength],
+// The keys of one material (docs/deck.md "A material file"): density, [elastic], [eos], [strength],
 // [thermal]. The same keys are read from a material file or inline in a [[material]] entry.
 #include "sections.hpp"
 

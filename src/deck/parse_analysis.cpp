@@ -1,4 +1,4 @@
-// [fragments] and [metrics]: what the run analyses (DECK.md; thesis 4.5, 7.2, 8.1.5).
+// [fragments] and [metrics]: what the run analyses (docs/deck.md; thesis 4.5, 7.2, 8.1.5).
 #include <algorithm>
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// [damage] of a material (DECK.md): one damage model of thesis 4.1.2 with its own keys, and the keys
+// [damage] of a material (docs/deck.md): one damage model of thesis 4.1.2 with its own keys, and the keys
 // every model takes: the modifications of 6.3.4 (triaxiality cutoff, threshold strain, coupling 2.3.27,
 // initial damage 6.3.1) and a spall pressure.
 #include <algorithm>

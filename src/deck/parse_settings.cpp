@@ -24,7 +24,7 @@ RunSettings parse_run(const TableReader& run) {
 
 OutputSettings parse_output(const TableReader& output) {
   output.reject_unknown_keys({"dir", "interval", "history_interval", "fields"});
-  // The optional per-item fields of OUTPUT.md (position, id and body are always written).
+  // The optional per-item fields of docs/output.md (position, id and body are always written).
   static const std::vector<std::string_view> kFields = {
       "velocity", "density",     "pressure",         "von_mises",       "plastic_strain",
       "damage",   "temperature", "smoothing_length", "internal_energy", "stress",

@@ -1,4 +1,4 @@
-// Shapes (DECK.md "Shapes"): a body's `shape`, or the `region` of a [[boundary]] / [[initial]].
+// Shapes (docs/deck.md "Shapes"): a body's `shape`, or the `region` of a [[boundary]] / [[initial]].
 #include <algorithm>
 #include <filesystem>
 #include <limits>
@@ -16,7 +16,7 @@ const std::vector<Option<ShapeKind>> kBodyShapes = {
     {"box", ShapeKind::Box},           {"cylinder", ShapeKind::Cylinder},
     {"sphere", ShapeKind::Sphere},     {"revolved", ShapeKind::Revolved},
     {"plate_with_hole", ShapeKind::PlateWithHole}, {"mesh_file", ShapeKind::MeshFile},
-    {"perforated_plate", std::nullopt}};
+    {"perforated_plate", ShapeKind::PerforatedPlate}};
 const std::vector<Option<MeshFormat>> kMeshFormats = {{"gmsh", MeshFormat::Gmsh}, {"lsdyna", MeshFormat::LsDyna}};
 // A region ([[boundary]], [[initial]]) is one of the simple solids.
 const std::vector<Option<ShapeKind>> kRegionShapes = {
@@ -134,6 +134,36 @@ void parse_plate_with_hole(const TableReader& r, Shape& shape, std::string_view 
   if (const auto count = r.optional_integer("layers", Range::closed(1, 1e6))) shape.layers = static_cast<int>(*count);
 }
 
+// A plate with holes on a square pattern (thesis chapter 9): holes = [nx, ny] of hole_radius every
+// `pitch`; each pitch x pitch cell is a plate_with_hole tile (bias, radial_elements, layers as there).
+void parse_perforated_plate(const TableReader& r, Shape& shape) {
+  r.reject_unknown_keys({"kind", "holes", "pitch", "thickness", "hole_radius", "center", "normal", "bias",
+                         "radial_elements", "layers"});
+  const auto holes = r.optional_numbers<2>("holes");
+  if (!holes) r.fail_missing("holes");
+  for (int c = 0; c < 2; ++c) {
+    if (!((*holes)[c] >= 1) || (*holes)[c] != std::floor((*holes)[c]) || (*holes)[c] > 1e4)
+      r.fail("holes", "needs two whole numbers of holes >= 1, got [" + format_number((*holes)[0]) + ", " +
+                          format_number((*holes)[1]) + "]");
+    shape.holes[c] = static_cast<int>((*holes)[c]);
+  }
+  shape.pitch = r.number("pitch", Range::above(0));
+  shape.size = {shape.holes[0] * shape.pitch, shape.holes[1] * shape.pitch};
+  shape.thickness = r.number("thickness", Range::above(0));
+  shape.hole_radius = r.number("hole_radius", Range::above(0));
+  if (!(shape.hole_radius < 0.5 * shape.pitch))
+    r.fail("hole_radius", "must be smaller than half the pitch (" + format_number(0.5 * shape.pitch) + "), got " +
+                              format_number(shape.hole_radius));
+  shape.center = r.optional_vec3("center").value_or(shape.center);
+  shape.axis = r.optional_direction("normal").value_or(shape.axis);
+  if (r.has("bias") && r.has("radial_elements"))
+    r.fail("radial_elements", "give either bias or radial_elements, not both");
+  shape.bias = r.optional_number("bias", Range::at_least(1)).value_or(shape.bias);
+  if (const auto count = r.optional_integer("radial_elements", Range::closed(1, 1e6)))
+    shape.radial_elements = static_cast<int>(*count);
+  if (const auto count = r.optional_integer("layers", Range::closed(1, 1e6))) shape.layers = static_cast<int>(*count);
+}
+
 // A hexahedral mesh from a file; the format follows the extension unless `format` says it.
 void parse_mesh_file(const TableReader& r, Shape& shape) {
   r.reject_unknown_keys({"kind", "file", "format"});
@@ -167,7 +197,7 @@ Shape parse_shape(const TableReader& r, ShapeUse use) {
     r.reject_unknown_keys(
         {"kind", "min", "max", "radius", "length", "base", "axis", "inner_radius", "center", "profile", "size",
          "thickness", "hole_radius", "normal", "bias", "radial_elements", "layers", "file", "format", "grading",
-         "core_radius"});
+         "core_radius", "holes", "pitch"});
   Shape shape;
   shape.kind = r.choice("kind", use == ShapeUse::Body ? kBodyShapes : kRegionShapes);
   shape.where = r.location();
@@ -186,6 +216,9 @@ Shape parse_shape(const TableReader& r, ShapeUse use) {
       break;
     case ShapeKind::PlateWithHole:
       parse_plate_with_hole(r, shape);
+      break;
+    case ShapeKind::PerforatedPlate:
+      parse_perforated_plate(r, shape);
       break;
     case ShapeKind::MeshFile:
       parse_mesh_file(r, shape);
@@ -221,6 +254,11 @@ std::pair<double, std::string> smallest_dimension(const Shape& shape) {
     case ShapeKind::PlateWithHole: {
       const double ligament = 0.5 * std::min(shape.size[0], shape.size[1]) - shape.hole_radius;
       if (ligament < shape.thickness) return {ligament, "the plate's ligament between hole and edge"};
+      return {shape.thickness, "the plate's thickness"};
+    }
+    case ShapeKind::PerforatedPlate: {
+      const double ligament = 0.5 * shape.pitch - shape.hole_radius;
+      if (ligament < shape.thickness) return {ligament, "the plate's ligament between its holes (pitch / 2 - hole_radius)"};
       return {shape.thickness, "the plate's thickness"};
     }
     case ShapeKind::MeshFile:

@@ -1,5 +1,5 @@
 #pragma once
-// One parser per deck section (DECK.md). Each takes the section's TableReader, checks its keys and
+// One parser per deck section (docs/deck.md). Each takes the section's TableReader, checks its keys and
 // returns the filled model struct; parse_deck (parser.cpp) calls them in dependency order.
 #include <string>
 #include <string_view>

@@ -39,7 +39,7 @@ struct Range {
   std::string describe() const;
 };
 
-// One allowed value of a string choice. No value: the name is valid in DECK.md but not implemented
+// One allowed value of a string choice. No value: the name is valid in docs/deck.md but not implemented
 // in this version, which is its own error (not "unknown value").
 template <class E>
 struct Option {

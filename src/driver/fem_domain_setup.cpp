@@ -284,7 +284,7 @@ void FemDomain::assemble_masses() {
 
 void FemDomain::apply_initial_conditions(const deck::Model& model) {
   // Energy goes to the elements whose centroid is inside the region, shared by mass; a velocity to
-  // the nodes inside it (DECK.md [[initial]]).
+  // the nodes inside it (docs/deck.md [[initial]]).
   const auto x0 = nodes_.f64(nodes_.col.initial_position);
   const auto node_body = nodes_.i32(nodes_.col.body);
   const auto element_body = elements_.i32(elements_.col.body);

@@ -73,7 +73,7 @@ class UniaxialStress {
       : model_(model), intact_(model), rate_(rate), dt_(dt),
         elastic_slope_((2.0 * model.shear_modulus / 3.0 + 2.0 * material::eos_reference_bulk_modulus(model.eos)) * dt),
         lateral_(-model.poisson_ratio * rate) {
-    // No damage accumulates below the triaxiality cutoff (DECK.md): with the cutoff at +infinity
+    // No damage accumulates below the triaxiality cutoff (docs/deck.md): with the cutoff at +infinity
     // the copy keeps the step's coupling (start-of-step damage) but never fails.
     intact_.damage.triaxiality_cutoff = HUGE_VAL;
     intact_.damage.spall_pressure.reset();

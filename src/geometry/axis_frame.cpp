@@ -51,7 +51,8 @@ AxisFrame shape_frame(const deck::Shape& shape) {
     case deck::ShapeKind::Cylinder:
     case deck::ShapeKind::Revolved: return make_axis_frame(shape.base, shape.axis);
     case deck::ShapeKind::Sphere: return make_axis_frame(shape.center, {0, 0, 1});
-    case deck::ShapeKind::PlateWithHole: return make_axis_frame(shape.center, shape.axis);  // axis: the normal
+    case deck::ShapeKind::PlateWithHole:
+    case deck::ShapeKind::PerforatedPlate: return make_axis_frame(shape.center, shape.axis);  // axis: the normal
     case deck::ShapeKind::Box:
     case deck::ShapeKind::MeshFile: break;
   }

@@ -60,7 +60,14 @@ ParticleCloud lattice_particles(const deck::Body& body) {
   const double dx = body.spacing;
   ParticleCloud cloud;
   double spacing = dx;
-  if (shape.kind == deck::ShapeKind::Box) {
+  if (shape.kind == deck::ShapeKind::PerforatedPlate) {
+    // A box in the plate's frame, filled like a box, the holes cut out.
+    const double hx = 0.5 * shape.size[0], hy = 0.5 * shape.size[1], hz = 0.5 * shape.thickness;
+    const std::array<LatticeAxis, 3> axes{fitted_axis(-hx, hx, dx), fitted_axis(-hy, hy, dx), fitted_axis(-hz, hz, dx)};
+    cloud.position = cut_lattice(axes, shape_frame(shape),
+                                 [&shape](const Vec3& local) { return perforated_plate_contains_local(shape, local); });
+    spacing = std::cbrt(axes[0].step * axes[1].step * axes[2].step);
+  } else if (shape.kind == deck::ShapeKind::Box) {
     const std::array<LatticeAxis, 3> axes{fitted_axis(shape.min[0], shape.max[0], dx),
                                           fitted_axis(shape.min[1], shape.max[1], dx),
                                           fitted_axis(shape.min[2], shape.max[2], dx)};

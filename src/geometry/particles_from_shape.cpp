@@ -18,7 +18,7 @@ ParticleCloud generate_particles(const deck::Body& body) {
     throw InputError(body.where, "shape.grading",
                      "grades the hexahedral mesh of an FE body's box; particles fill the box uniformly");
   const bool cylindrical = body.distribution == deck::Distribution::Cylindrical;
-  if (cylindrical && body.shape.kind == deck::ShapeKind::Box)
+  if (cylindrical && (body.shape.kind == deck::ShapeKind::Box || body.shape.kind == deck::ShapeKind::PerforatedPlate))
     throw InputError(body.where, "body.distribution",
                      "\"cylindrical\" needs a cylinder, sphere or revolved shape; "
                      "use \"lattice\" for a box");

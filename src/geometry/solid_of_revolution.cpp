@@ -41,6 +41,7 @@ SolidOfRevolution::SolidOfRevolution(const deck::Shape& shape)
       break;
     case deck::ShapeKind::Box:
     case deck::ShapeKind::PlateWithHole:
+    case deck::ShapeKind::PerforatedPlate:
     case deck::ShapeKind::MeshFile: break;  // not solids of revolution
   }
 }

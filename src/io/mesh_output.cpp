@@ -8,7 +8,7 @@ namespace hvi::io {
 
 namespace {
 
-// The element fields of OUTPUT.md (particle names, element_ prefix): the mean over the points.
+// The element fields of docs/output.md (particle names, element_ prefix): the mean over the points.
 constexpr const char* kPointFields[] = {"density", "pressure", "plastic_strain", "damage", "temperature",
                                         "internal_energy"};
 

@@ -69,7 +69,7 @@ std::string dimensions(std::int64_t rows, int components) {
   return components == 1 ? std::to_string(rows) : std::to_string(rows) + " " + std::to_string(components);
 }
 
-// An empty group is absent from the HDF5 file (OUTPUT.md), so a grid without items would
+// An empty group is absent from the HDF5 file (docs/output.md), so a grid without items would
 // reference datasets that do not exist.
 bool has_items(const XdmfGrid& grid) {
   return grid.topology_type == XdmfTopology::Polyvertex ? grid.points > 0 : grid.cells > 0;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Bad input is refused cleanly (DECK.md, DESIGN.md "Command line"): for each kind of mistake,
+# Bad input is refused cleanly (docs/deck.md, docs/design.md "Command line"): for each kind of mistake,
 # `hvi run` and `hvi check`, on 1 rank and on 2 ranks, must
 #   - exit with code 2 (within 120 s: a rank left waiting would hang the run),
 #   - print one message on stderr, exactly once, naming file:line:col and the key,

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Every example deck in decks/ still works (STYLE.md 10: examples are documentation and are run):
+# Every example deck in decks/ still works (docs/design.md "Code style": examples are documentation and are run):
 # each decks/*.toml opens with a header comment, passes `hvi check`, and runs 5 steps on 2 ranks
-# with exit code 0, writing the OUTPUT.md files: output.xdmf, output_000000.h5 (start),
+# with exit code 0, writing the docs/output.md files: output.xdmf, output_000000.h5 (start),
 # output_000001.h5 (end), history.csv (header + rows up to step 5), run.log (ending "done: 5 steps")
 # and the end-of-run checkpoint_000000005.h5; output.xdmf takes the particle or node positions of
 # both output files.
@@ -29,7 +29,7 @@ for deck in "${decks[@]}"; do
   name=$(basename "$deck" .toml)
   out="$WORK/$name"
   echo "== $name"
-  [[ $(head -c 1 "$deck") == "#" ]] || fail "$name: the deck does not open with a header comment (STYLE.md 10)"
+  [[ $(head -c 1 "$deck") == "#" ]] || fail "$name: the deck does not open with a header comment (docs/design.md, Code style)"
 
   code=0
   timeout 300 "$HVI" check "$deck" >"$name.check.log" 2>&1 || code=$?

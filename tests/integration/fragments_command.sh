@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# `hvi fragments` (DESIGN.md "Command line", OUTPUT.md "fragments_*.csv") on a generated point
+# `hvi fragments` (docs/design.md "Command line", docs/output.md "fragments_*.csv") on a generated point
 # cloud with a known answer: lattice blocks of 125, 64 and 27 particles and a chain of 30, with
 # different particle masses, plus 4 isolated particles (dust). Checks
-#   - CSV input (x,y,z,mass,vx,vy,vz) on 1 and 2 ranks: exit 0, the table has the OUTPUT.md
+#   - CSV input (x,y,z,mass,vx,vy,vz) on 1 and 2 ranks: exit 0, the table has the docs/output.md
 #     columns, the four fragments largest first with their particle counts and masses, and the
 #     same bytes on 1 and 2 ranks; the distribution CSV next to it (mass,count_greater_or_equal);
 #     the summary names the fragments and the dust;

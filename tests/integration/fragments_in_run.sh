@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Fragment detection inside a run and the impact metrics at its end (DECK.md [fragments],
-# [metrics]; OUTPUT.md fragments_*.csv, /particles/fragment, metrics.csv), on 1 and 2 ranks.
+# Fragment detection inside a run and the impact metrics at its end (docs/deck.md [fragments],
+# [metrics]; docs/output.md fragments_*.csv, /particles/fragment, metrics.csv), on 1 and 2 ranks.
 #   1. A 4340 steel bar (Johnson-Cook damage) torn apart at +-400 m/s, next to a "witness" block
 #      left out of the clustering: the bar breaks into two halves; in every output the fragment
 #      masses plus the dust (bar particles of fragment 0 in the .h5) add up to the bar's mass and

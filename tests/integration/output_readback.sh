@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The files of a run follow OUTPUT.md and open in the readers users have: runs decks/elastic_bar.toml
+# The files of a run follow docs/output.md and open in the readers users have: runs decks/elastic_bar.toml
 # for 20 steps on 2 ranks, then reads everything back with h5py (Debian's /usr/bin/python3) and
 # checks
 #   - output_*.h5: root attributes time (float64), step (int64), ranks (= 2), hvi_version (= hvi
-#     --version); every /particles dataset OUTPUT.md lists, with its dtype and shape ([N] or [N,3]),
+#     --version); every /particles dataset docs/output.md lists, with its dtype and shape ([N] or [N,3]),
 #     the extras the deck asks for (internal_energy [N], stress [N,6]), hvi's Polyvertex list
 #     /particles/vertex (int64 [N], 0..N-1) and nothing else; ids unique
 #     and exactly 0..N-1; finite values; both ranks own particles; the first output at t = 0,
@@ -12,7 +12,7 @@
 #     /particles/vertex, one Time per output file, in increasing order and equal to the
 #     file's time attribute; every DataItem names an existing dataset with the declared dimensions
 #     and a matching number type; every particle dataset is shown; every output_*.h5 is referenced;
-#   - history.csv: the OUTPUT.md columns in order, then external_work, energy_error, mass and the
+#   - history.csv: the docs/output.md columns in order, then external_work, energy_error, mass and the
 #     body's contact_force_<body>, velocity_<body>_x/y/z, then kinetic_/internal_energy_<body>, then
 #     angular_momentum_x/y/z; steps increasing from 0 to 20; the last row's mass, momentum, angular
 #     momentum and kinetic energy equal those summed from the last output file (same state, two
@@ -70,7 +70,7 @@ def check(condition, message):
     return condition
 
 
-# OUTPUT.md: the particle datasets, their dtypes and components; then the extras elastic_bar.toml asks for.
+# docs/output.md: the particle datasets, their dtypes and components; then the extras elastic_bar.toml asks for.
 REQUIRED = {
     "id": ("uint64", 1), "position": ("float64", 3), "velocity": ("float64", 3), "mass": ("float64", 1),
     "density": ("float64", 1), "pressure": ("float64", 1), "von_mises": ("float64", 1),

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The plotting helpers run headless with Debian's python3 and write PNGs: scripts/plot_history.py
-# on a generated history.csv (OUTPUT.md columns plus the extras hvi writes) and
+# on a generated history.csv (docs/output.md columns plus the extras hvi writes) and
 # scripts/plot_fragments.py on a generated fragment table, with and without --expected-mass, and on
 # a distribution CSV; each must exit 0 and leave a non-empty PNG (checked by its signature). Bad
 # input (a CSV without the columns) must fail with a message. Without matplotlib the test is

@@ -8,7 +8,7 @@
 #     the relative energy error of history.csv below 2 %; the hourglass energy is printed as a share of the
 #     internal energy and must stay below 5 % (3.4 % measured with the deck's stiffness control; the
 #     viscous form takes 18 % of this one-element start, see docs/deck.md);
-#   - /mesh of every output_*.h5 as OUTPUT.md lists it (names, dtypes, shapes), node and element ids
+#   - /mesh of every output_*.h5 as docs/output.md lists it (names, dtypes, shapes), node and element ids
 #     exactly 0..M-1 and 0..E-1, connectivity rows inside the file's node rows, both ranks own
 #     elements; output.xdmf has a Hexahedron grid per step whose DataItems name existing datasets
 #     with the declared dimensions;
@@ -78,7 +78,7 @@ def check(ok, message):
     if not ok:
         failures.append(message)
 
-MESH = {  # OUTPUT.md /mesh datasets: dtype, components (0: rank-1)
+MESH = {  # docs/output.md /mesh datasets: dtype, components (0: rank-1)
     "node_id": ("uint64", 0), "node_position": ("float64", 3), "node_velocity": ("float64", 3),
     "node_mass": ("float64", 0), "element_id": ("uint64", 0), "connectivity": ("int64", 8),
     "element_mass": ("float64", 0), "element_density": ("float64", 0), "element_pressure": ("float64", 0),

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# [sph] vacuum_density_ratio (DECK.md extension): a hot ideal-gas ball (100 kg/m^3, 55 MJ/kg) expands
+# [sph] vacuum_density_ratio (docs/deck.md extension): a hot ideal-gas ball (100 kg/m^3, 55 MJ/kg) expands
 # into vacuum for 1 us. With the ratio 0.05, the particles whose density fell below 5 kg/m^3 have
 # left the interactions (failed) and carry no pressure, every other particle is denser than that,
 # and some of each exist; without the ratio no particle fails. Skipped without h5py.

@@ -1,4 +1,4 @@
-// Penalty contact between FE bodies (thesis 4.2.2, DECK.md [[contact]]): two elastic steel blocks of
+// Penalty contact between FE bodies (thesis 4.2.2, docs/deck.md [[contact]]): two elastic steel blocks of
 // equal mass, meshed differently (1 mm and 1.33 mm elements, offset sideways so no nodes line up),
 // collide head-on at 200 m/s. Checked on every step: the momentum is that of the start to 1e-10
 // (each contact force has its reaction on the segment corners, whichever rank evaluates it), the

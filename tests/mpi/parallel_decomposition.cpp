@@ -1,4 +1,4 @@
-// Ownership and halos (DESIGN.md "Parallel design"): after Decomposition::rebuild every item is
+// Ownership and halos (docs/design.md "Parallel design"): after Decomposition::rebuild every item is
 // owned by exactly one rank, every item within the interaction radius of an owned item is present
 // on that rank (owned or ghost), ghost rows carry their owner's values and a halo bcast refreshes
 // them; after the items move, a rebuild migrates them and the same holds; an imbalanced

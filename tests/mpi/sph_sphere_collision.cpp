@@ -7,8 +7,10 @@
 // so the contact zone is a curved surface of particles (a cut lattice has a flat facet about
 // sqrt(R s) wide at its pole, a flat punch twice as stiff as Hertz's sphere). Also: the contact
 // force's peak within 15 % of Hertz's F_max = 4/3 E* sqrt(R*) d^(3/2), the energy error below 1e-3,
-// momentum conserved to 1e-12 of m v; and with kind = "none" the spheres pass through each other
-// untouched (the pairs leave the SPH sums and no contact replaces them).
+// momentum conserved to 1e-12 of m v. The same with total-Lagrangian bodies (their contact pairs come
+// from a list of the current positions, their bonds from the reference one). With kind = "none" the
+// spheres pass through each other untouched (the pairs leave the SPH sums and no contact replaces
+// them).
 // ranks: 1 2
 #include <gtest/gtest.h>
 
@@ -92,14 +94,14 @@ Hertz hertz() {
           4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(depth, 1.5)};
 }
 
-TEST(SphSphereCollision, PenaltyContactSeparatesAfterHertzContactTime) {
-  const Collision c = collide("sphere_collision", "");
+void expect_hertz(const std::string& name, const std::string& settings) {
+  const Collision c = collide(name, settings);
   const Hertz h = hertz();
   const double duration = c.last_contact - c.first_contact;
   if (hvi::test::comm_rank() == 0)
-    std::printf("penalty: contact %.2f us (Hertz %.2f us), peak %.1f kN (Hertz %.1f kN), restitution %.3f, "
+    std::printf("%s: contact %.2f us (Hertz %.2f us), peak %.1f kN (Hertz %.1f kN), restitution %.3f, "
                 "energy error %.2e, momentum %.1e of m v\n",
-                duration * 1e6, h.time * 1e6, c.peak_force * 1e-3, h.force * 1e-3, c.restitution, c.worst_energy,
+                name.c_str(), duration * 1e6, h.time * 1e6, c.peak_force * 1e-3, h.force * 1e-3, c.restitution, c.worst_energy,
                 c.worst_momentum);
   ASSERT_GT(c.first_contact, 0.0) << "the spheres never touched";
   EXPECT_LT(c.last_contact, 59e-6) << "the spheres must have separated before the end";
@@ -108,6 +110,12 @@ TEST(SphSphereCollision, PenaltyContactSeparatesAfterHertzContactTime) {
   EXPECT_GT(c.restitution, 0.9);
   EXPECT_LT(c.worst_energy, 1e-3);
   EXPECT_LT(c.worst_momentum, 1e-12);
+}
+
+TEST(SphSphereCollision, PenaltyContactSeparatesAfterHertzContactTime) { expect_hertz("sphere_collision", ""); }
+
+TEST(SphSphereCollision, TotalLagrangianSpheresToo) {
+  expect_hertz("sphere_collision_tl", "[sph]\nformulation = \"total_lagrangian\"\n");
 }
 
 TEST(SphSphereCollision, NoneLetsThemPassThrough) {

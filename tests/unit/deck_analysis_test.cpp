@@ -1,4 +1,4 @@
-// [fragments] and [metrics] (DECK.md extension): defaults, resolution of body names, and errors
+// [fragments] and [metrics] (docs/deck.md extension): defaults, resolution of body names, and errors
 // that name line, column and key.
 #include <gtest/gtest.h>
 

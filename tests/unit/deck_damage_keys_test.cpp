@@ -1,4 +1,4 @@
-// [damage] of a material (DECK.md): every model's keys and defaults, the modifiers, and for every key
+// [damage] of a material (docs/deck.md): every model's keys and defaults, the modifiers, and for every key
 // and range the error at the right file, line, column and key.
 #include <gtest/gtest.h>
 

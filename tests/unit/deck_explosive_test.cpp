@@ -1,4 +1,4 @@
-// Explosives in a deck (DECK.md: [eos] kind = "jwl", [explosive], [[detonation]]): what a valid
+// Explosives in a deck (docs/deck.md: [eos] kind = "jwl", [explosive], [[detonation]]): what a valid
 // explosive parses to, and every key, range and combination error at its file, line and column.
 #include <gtest/gtest.h>
 

@@ -273,3 +273,32 @@ TEST(DeckMeshShapes, MeshFileBodyIsRead) {
 
 }  // namespace
 }  // namespace hvi::deck
+
+namespace hvi::deck {
+namespace {
+
+TEST(DeckMeshShapes, PerforatedPlateIsParsedAndMeshed) {
+  const Model model = parse_shape_deck(
+      "{ kind = \"perforated_plate\", holes = [2, 3], pitch = 0.02, thickness = 0.004, hole_radius = 0.005, "
+      "center = [0, 0, -0.002], bias = 1.15 }");
+  const Shape& s = model.bodies[0].shape;
+  EXPECT_EQ(s.kind, ShapeKind::PerforatedPlate);
+  EXPECT_EQ(s.holes[0], 2);
+  EXPECT_EQ(s.holes[1], 3);
+  EXPECT_DOUBLE_EQ(s.size[0], 0.04);
+  EXPECT_DOUBLE_EQ(s.size[1], 0.06);
+  EXPECT_GT(geometry::generate_hex_mesh(model.bodies[0]).element.size(), 0u);
+}
+
+TEST(DeckMeshShapes, PerforatedPlateErrors) {
+  const std::string head = "{ kind = \"perforated_plate\", ";
+  expect_shape_error(head + "holes = [2, 0.5], pitch = 0.02, thickness = 0.004, hole_radius = 0.005 }",
+                     "[2, 0.5]", "shape.holes", "whole numbers");
+  expect_shape_error(head + "holes = [2, 2], pitch = 0.02, thickness = 0.004, hole_radius = 0.01 }", "0.01 }",
+                     "shape.hole_radius", "half the pitch");
+  expect_shape_error(head + "holes = [2, 2], thickness = 0.004, hole_radius = 0.005 }", "{", "shape.pitch",
+                     "required");
+}
+
+}  // namespace
+}  // namespace hvi::deck

@@ -1,5 +1,5 @@
 // Files from H5File and write_xdmf as another reader sees them: h5py checks the layout of
-// OUTPUT.md (types, shapes, root attributes) and that every XDMF DataItem names a dataset of that
+// docs/output.md (types, shapes, root attributes) and that every XDMF DataItem names a dataset of that
 // shape and number type. Skipped where /usr/bin/python3 has no h5py.
 #include <gtest/gtest.h>
 

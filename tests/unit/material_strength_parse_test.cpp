@@ -1,4 +1,4 @@
-// [strength] kinds johnson_cook, cowper_symonds and rusinek_klepaczko (DECK.md, thesis 4.1.1): the
+// [strength] kinds johnson_cook, cowper_symonds and rusinek_klepaczko (docs/deck.md, thesis 4.1.1): the
 // values and defaults they give, and every key's rule with the exact file:line:col, key path and
 // message of the error, read through parse_material_file (and once through a deck's include).
 #include <gtest/gtest.h>

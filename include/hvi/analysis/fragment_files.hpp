@@ -1,5 +1,5 @@
 #pragma once
-// The fragment files (OUTPUT.md "fragments_*.csv"): the table, one row per fragment, largest mass
+// The fragment files (docs/output.md "fragments_*.csv"): the table, one row per fragment, largest mass
 // first; and the cumulative mass distribution N(>=m), the number of fragments of mass m or more
 // (thesis 6.1.3, Fig. 6.8), one row per distinct fragment mass, largest first. Dust is in neither:
 // it is not a fragment (its share is in the summary of hvi fragments). Written by one process

@@ -1,7 +1,7 @@
 #pragma once
 // Fragment detection in a distributed point cloud (thesis 4.5): the final particle positions are
 // clustered, each cluster is a fragment, and the fragment table lists mass, centre of mass and
-// velocity of each (OUTPUT.md "fragments_*.csv").
+// velocity of each (docs/output.md "fragments_*.csv").
 //
 //   Connectivity (4.5.2): particles closer than eps are linked (with skip_failed: only when both are
 //   unfailed); a fragment is a connected component.
@@ -41,7 +41,7 @@ struct ClusterOptions {
   bool skip_failed = true; // failed particles take no part in links (and DBSCAN densities)
 };
 
-// One row of the fragment table (OUTPUT.md column order). x, y, z: centre of mass; vx, vy, vz: the
+// One row of the fragment table (docs/output.md column order). x, y, z: centre of mass; vx, vy, vz: the
 // mass-averaged velocity; speed its norm; kinetic_energy = mass * speed^2 / 2, the fragment's
 // translational kinetic energy.
 struct FragmentRow {

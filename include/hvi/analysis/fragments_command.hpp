@@ -1,7 +1,7 @@
 #pragma once
 // `hvi fragments INPUT [--method connectivity|dbscan] [--eps L] [--min-points K] [--dust N] [--csv FILE]
 //                      [--bodies I,J,...]`
-// (DESIGN.md "Command line"). INPUT is an hvi field output (.h5) or a CSV point cloud (.csv) with
+// (docs/design.md "Command line"). INPUT is an hvi field output (.h5) or a CSV point cloud (.csv) with
 // the header x,y,z,mass[,vx,vy,vz]. Runs on any number of ranks and writes
 //   FILE (default <INPUT dir>/<INPUT stem>_fragments.csv): the fragment table (fragment_files.hpp);
 //   <FILE stem>_distribution.csv next to it: the cumulative distribution N(>=m);

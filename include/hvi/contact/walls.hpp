@@ -1,5 +1,5 @@
 #pragma once
-// Rigid planar walls (DECK.md [[wall]]) acting on particles through a penalty force (thesis 4.2):
+// Rigid planar walls (docs/deck.md [[wall]]) acting on particles through a penalty force (thesis 4.2):
 // a particle of contact radius r (half its spacing, see contact_radius below) at signed distance d
 // from the plane penetrates by delta = r - d; the wall pushes back with k delta along the normal,
 // k = penalty * rho0 c^2 * s

@@ -1,5 +1,5 @@
 #pragma once
-// Errors that cross layers. Exit codes (DESIGN.md): 0 ok, 1 other, 2 bad input, 3 numerical failure.
+// Errors that cross layers. Exit codes (docs/design.md): 0 ok, 1 other, 2 bad input, 3 numerical failure.
 #include <stdexcept>
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Structure-of-arrays storage with named columns (DESIGN.md "Data"). Rows are items (particles);
+// Structure-of-arrays storage with named columns (docs/design.md "Data"). Rows are items (particles);
 // owned rows come first, ghosts after them. parallel/ moves rows and columns by name without knowing
 // what they mean; physics code fetches typed spans once per phase.
 #include <cstddef>

@@ -1,6 +1,6 @@
 #pragma once
 // Messages for the user: only rank 0 prints, to stdout and (once the output folder exists) to
-// OUT/run.log, so run.log is exactly what rank 0 printed (OUTPUT.md).
+// OUT/run.log, so run.log is exactly what rank 0 printed (docs/output.md).
 #include <mpi.h>
 
 #include <fstream>

@@ -1,5 +1,5 @@
 #pragma once
-// Phase timers as PETSc log events (STYLE.md 3), so `hvi run deck.toml -log_view` prints where the
+// Phase timers as PETSc log events (docs/design.md "Code style"), so `hvi run deck.toml -log_view` prints where the
 // time goes, per phase and per rank.
 #include <petsclog.h>
 

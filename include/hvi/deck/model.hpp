@@ -1,5 +1,5 @@
 #pragma once
-// The validated model description a deck turns into (DECK.md). Plain structs, SI units, no physics:
+// The validated model description a deck turns into (docs/deck.md). Plain structs, SI units, no physics:
 // the parser fills and checks them, the solver layers read them. Every entry keeps the location of
 // the table it came from so later layers can still point the user at the deck.
 #include <array>
@@ -35,7 +35,7 @@ struct OutputSettings {
   std::string dir;                       // resolved: --out, else [output] dir, else out/<deck stem>
   double interval = 0.0;                 // 0: only the first and last field output
   double history_interval = 0.0;         // 0: one history row per step
-  std::vector<std::string> fields;       // optional particle/element fields, names as OUTPUT.md
+  std::vector<std::string> fields;       // optional particle/element fields, names as docs/output.md
 };
 
 struct CheckpointSettings {
@@ -140,7 +140,7 @@ struct ThermalParams {
   double room_temperature = 293.0;       // K
 };
 
-// Damage models (thesis 4.1.2) and the modifications of 6.3.4 (DECK.md [damage]).
+// Damage models (thesis 4.1.2) and the modifications of 6.3.4 (docs/deck.md [damage]).
 enum class DamageKind { None, JohnsonCook, Lemaitre, Rittel, CockcroftLatham, HosfordCoulomb };
 struct DamageParams {
   DamageKind kind = DamageKind::None;
@@ -182,7 +182,7 @@ struct Material {
 };
 
 // ---------------------------------------------------------------- geometry
-enum class ShapeKind { Box, Cylinder, Sphere, Revolved, PlateWithHole, MeshFile };
+enum class ShapeKind { Box, Cylinder, Sphere, Revolved, PlateWithHole, PerforatedPlate, MeshFile };
 enum class MeshFormat { Gmsh, LsDyna };  // mesh_file: Gmsh .msh 4.1 ASCII, LS-DYNA keyword
 // The bias of an FE body's box mesh (thesis 4.4.2), axis by axis: the element edge is the body's
 // spacing at center[c] and grows by about ratio[c] per element towards both ends of the box
@@ -212,6 +212,10 @@ struct Shape {
   double bias = 1.1;                     // ratio of neighbouring element depths along a radial line
   std::optional<int> radial_elements;    // elements along each radial line (instead of bias)
   std::optional<int> layers;             // elements through the thickness (default thickness / spacing)
+  // perforated_plate: holes[0] x holes[1] holes of hole_radius on a square pattern of `pitch`; the
+  // plate is holes[c] x pitch across (size, set by the parser), centred on `center`, normal `axis`.
+  std::array<int, 2> holes{0, 0};
+  double pitch = 0.0;
   // mesh_file: a hexahedral mesh made elsewhere (path resolved against the deck's folder).
   std::string mesh_file;
   MeshFormat mesh_format = MeshFormat::Gmsh;
@@ -300,7 +304,7 @@ struct Boundary {
   SourceLocation where;
 };
 
-// Lighting of an explosive body (DECK.md [[detonation]]): the burn front leaves `point` at `time` and
+// Lighting of an explosive body (docs/deck.md [[detonation]]): the burn front leaves `point` at `time` and
 // runs at the explosive's detonation velocity.
 struct Detonation {
   int body = -1;
@@ -334,7 +338,7 @@ struct Initial {
 };
 
 // ---------------------------------------------------------------- analysis
-// Fragment detection at every field output (DECK.md [fragments], thesis 4.5).
+// Fragment detection at every field output (docs/deck.md [fragments], thesis 4.5).
 enum class FragmentMethod { Connectivity, Dbscan };
 struct FragmentSettings {
   FragmentMethod method = FragmentMethod::Connectivity;
@@ -346,7 +350,7 @@ struct FragmentSettings {
   SourceLocation where;
 };
 
-// Impact metrics at the end of a run (DECK.md [metrics], thesis 7.2 and 8.1.5).
+// Impact metrics at the end of a run (docs/deck.md [metrics], thesis 7.2 and 8.1.5).
 struct MetricsSettings {
   int impactor = -1;                     // body index, -1: none
   int target = -1;                       // body index, -1: none
@@ -381,7 +385,7 @@ struct Model {
   // store it, so a restart rebuilds the exact same model.
   std::vector<std::pair<std::string, std::string>> sources;
 
-  // The CFL factors of particles and of elements: [run] cfl for both when given, else DECK.md's
+  // The CFL factors of particles and of elements: [run] cfl for both when given, else docs/deck.md's
   // defaults (0.3 SPH, 0.67 FEM: the element step 3.2.17 is already the exact stability limit of
   // an element, the particle estimate is not).
   double effective_cfl() const { return run.cfl.value_or(0.3); }

@@ -1,5 +1,5 @@
 #pragma once
-// TOML deck -> validated Model (DECK.md). No physics here: only structure, types, ranges and names.
+// TOML deck -> validated Model (docs/deck.md). No physics here: only structure, types, ranges and names.
 // Every problem throws hvi::InputError naming file, line, column and key.
 #include <functional>
 #include <optional>
@@ -28,7 +28,7 @@ struct ParseOptions {
 // Parses and validates the deck at `path`. Model::sources lists every file read, deck first.
 Model parse_deck(const std::string& path, const FileReader& read, const ParseOptions& options = {});
 
-// Parses and validates a standalone material file (DECK.md "A material file"; `hvi material`), with
+// Parses and validates a standalone material file (docs/deck.md "A material file"; `hvi material`), with
 // the same keys and messages as when a deck includes it. The name is the file's `name`, else its
 // stem. Throws InputError "cannot read material file" when `read` has no text for `path`.
 Material parse_material_file(const std::string& path, const FileReader& read);

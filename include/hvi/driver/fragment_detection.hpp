@@ -1,5 +1,5 @@
 #pragma once
-// Fragment detection on the particles of a running simulation (DECK.md [fragments], thesis 4.5):
+// Fragment detection on the particles of a running simulation (docs/deck.md [fragments], thesis 4.5):
 // the clustering of analysis/fragments.hpp on the simulation's own partition and ghosts, so it
 // costs a pass over the particles and a few halo exchanges, no redistribution.
 #include <string>
@@ -22,7 +22,7 @@ struct DetectedFragments {
 DetectedFragments detect_fragments(const Simulation& sim, const deck::FragmentSettings& settings,
                                    const std::vector<int>& bodies);
 
-// "fragments_NNNNNN.csv" for field output `index` (OUTPUT.md).
+// "fragments_NNNNNN.csv" for field output `index` (docs/output.md).
 std::string fragment_table_name(int index);
 
 }  // namespace hvi::driver

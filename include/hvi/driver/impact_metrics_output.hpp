@@ -1,5 +1,5 @@
 #pragma once
-// OUT/metrics.csv at the end of a run (OUTPUT.md "metrics.csv"; thesis 7.2, 8.1.5): the contact
+// OUT/metrics.csv at the end of a run (docs/output.md "metrics.csv"; thesis 7.2, 8.1.5): the contact
 // force of every body from history.csv, and, with [metrics] impactor/target, the release, damage
 // and residual-motion metrics from the final state.
 #include <string>

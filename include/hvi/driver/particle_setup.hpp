@@ -1,5 +1,5 @@
 #pragma once
-// Creation of the particles of a deck at t = 0 (DECK.md [[body]], [[initial]], [[boundary]]).
+// Creation of the particles of a deck at t = 0 (docs/deck.md [[body]], [[initial]], [[boundary]]).
 #include <mpi.h>
 
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
-// `hvi run` and `hvi check` (DESIGN.md "Command line"): deck to model, the time loop with its
-// output, history and checkpoint schedule (OUTPUT.md), restarts, the progress line.
+// `hvi run` and `hvi check` (docs/design.md "Command line"): deck to model, the time loop with its
+// output, history and checkpoint schedule (docs/output.md), restarts, the progress line.
 #include <mpi.h>
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Penalty contact across ranks (DECK.md [[contact]], thesis 4.2.2): the slaves of a rank (its owned
+// Penalty contact across ranks (docs/deck.md [[contact]], thesis 4.2.2): the slaves of a rank (its owned
 // FE surface nodes and SPH particles) meet the segments of every rank within reach.
 //
 // Each step: every rank publishes the box around its slaves; every rank sends each of its segments

@@ -64,7 +64,7 @@ struct ErodedElements {
   std::array<std::int64_t, 4> by_reason{0, 0, 0, 0};
 };
 
-// Totals over all ranks at t^n (OUTPUT.md history.csv).
+// Totals over all ranks at t^n (docs/output.md history.csv).
 struct Totals {
   double kinetic = 0.0, internal = 0.0, contact = 0.0, external_work = 0.0, total = 0.0;
   // FE: hourglass energy (ledger), and the mass and frozen internal energy of eroded elements;

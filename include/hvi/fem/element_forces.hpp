@@ -1,5 +1,5 @@
 #pragma once
-// CalcForcesForElements (DESIGN.md "One time step"): one pass over a range of elements that updates
+// CalcForcesForElements (docs/design.md "One coupled step"): one pass over a range of elements that updates
 // their material state over the last step and adds their internal forces to the nodes.
 //
 // Timing (central difference, thesis 3.2.11): at t^n the nodes hold x^n and the velocity v^{n-1/2}

@@ -1,5 +1,5 @@
 #pragma once
-// The hexahedral elements of a run: one FieldTable row per element, owned rows [0, n_owned) (DESIGN.md
+// The hexahedral elements of a run: one FieldTable row per element, owned rows [0, n_owned) (docs/design.md
 // "Data"). Nodes live in their own table; `connectivity` holds 8 row indices into it per element, in
 // the order of hex_geometry.hpp. Each element carries one material point (one-point element) or eight
 // (B-bar element, one per Gauss point, in the order of the nodes): the material columns have

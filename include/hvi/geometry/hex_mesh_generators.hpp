@@ -1,5 +1,5 @@
 #pragma once
-// Hexahedral meshes of the deck's shapes (DESIGN.md geometry layer, thesis 4.4.2). Every generator
+// Hexahedral meshes of the deck's shapes (docs/design.md "Layers", thesis 4.4.2). Every generator
 // builds its blocks so that shared nodes are one node by construction (no tolerance search), and
 // every element has positive Jacobians at its 8 corners. `spacing` is the target element edge.
 //
@@ -18,6 +18,10 @@
 //   plate_with_hole  thesis 4.4.2: radial lines from the hole through the plate's corners, the first
 //                    ring `spacing` deep, element depths growing geometrically outwards, extruded
 //                    through the thickness
+//   perforated_plate one plate_with_hole tile per pitch x pitch cell of the pattern; on a square tile the
+//                    radial lines are mirror-symmetric, so neighbouring tiles meet node on node and
+//                    the coincident nodes are merged (the one generator that searches, by cells of a
+//                    millionth of the pitch)
 #include "hvi/deck/model.hpp"
 #include "hvi/geometry/hex_mesh.hpp"
 
@@ -35,6 +39,7 @@ HexMesh mesh_cylinder(const deck::Shape& cylinder, double spacing);  // a tube w
 HexMesh mesh_sphere(const deck::Shape& sphere, double spacing);
 HexMesh mesh_revolved(const deck::Shape& revolved, double spacing);
 HexMesh mesh_plate_with_hole(const deck::Shape& plate, double spacing);
+HexMesh mesh_perforated_plate(const deck::Shape& plate, double spacing);
 
 // The mesh of an FE body: its shape meshed with body.spacing, or the shape's mesh file read
 // (hex_mesh_import.hpp). Throws InputError at body.where for a spacing that is not positive and for

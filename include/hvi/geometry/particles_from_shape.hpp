@@ -26,6 +26,8 @@ double shape_volume(const deck::Shape& shape);
 
 // Is point p inside the closed shape? Used for [[boundary]] / [[initial]] regions and lattice cuts.
 bool shape_contains(const deck::Shape& shape, const Vec3& p);
+// A perforated plate's test in its own frame (axis_frame.hpp): inside the plate, outside every hole.
+bool perforated_plate_contains_local(const deck::Shape& plate, const Vec3& local);
 
 // Generates the particles of an SPH body: body.distribution on body.shape with body.spacing.
 // Throws InputError (at body.where) for combinations that cannot be generated: a spacing that is

@@ -1,5 +1,5 @@
 #pragma once
-// Checkpoint files (OUTPUT.md "checkpoint_<step>.h5"): the complete state of a run, so that a restart
+// Checkpoint files (docs/output.md "checkpoint_<step>.h5"): the complete state of a run, so that a restart
 // on any number of ranks continues it exactly. Layout:
 //   /state/<column>     every persistent column of the particle table, one row per particle
 //   /mesh_nodes/<column>, /mesh_elements/<column>

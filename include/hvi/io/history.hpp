@@ -1,5 +1,5 @@
 #pragma once
-// history.csv (OUTPUT.md): a header row, then one row per history interval, written by rank 0 and
+// history.csv (docs/output.md): a header row, then one row per history interval, written by rank 0 and
 // flushed after every row so a crashed or interrupted run keeps what it computed.
 #include <cstdint>
 #include <fstream>

@@ -1,5 +1,5 @@
 #pragma once
-// Field outputs of the hexahedral mesh (OUTPUT.md "Hexahedral mesh"): the /mesh datasets of one
+// Field outputs of the hexahedral mesh (docs/output.md "Hexahedral mesh"): the /mesh datasets of one
 // output file, written collectively, and the matching XDMF grid (Hexahedron topology).
 #include <cstdint>
 #include <span>

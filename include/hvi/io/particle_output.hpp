@@ -1,5 +1,5 @@
 #pragma once
-// Field outputs of particles (OUTPUT.md "Field output files"): the /particles datasets of one
+// Field outputs of particles (docs/output.md "Field output files"): the /particles datasets of one
 // output file, written collectively, and the matching XDMF grid description.
 #include <span>
 #include <string>
@@ -11,7 +11,7 @@
 
 namespace hvi::io {
 
-// Fields beyond the OUTPUT.md set that a deck may ask for in [output] fields.
+// Fields beyond the docs/output.md set that a deck may ask for in [output] fields.
 bool is_extra_particle_field(const std::string& name);
 
 // Writes /particles/* for the owned rows. `velocity` is the synchronised velocity v^n of the owned

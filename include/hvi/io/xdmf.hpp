@@ -1,5 +1,5 @@
 #pragma once
-// output.xdmf: a temporal collection of every field output so far (OUTPUT.md). Rank 0 rewrites the
+// output.xdmf: a temporal collection of every field output so far (docs/output.md). Rank 0 rewrites the
 // whole file after each output (written to a temporary name, then renamed), so it is always complete.
 #include <cstdint>
 #include <string>

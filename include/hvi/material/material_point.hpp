@@ -1,7 +1,7 @@
 #pragma once
 // The material-point update shared by particles and (later) elements: given the velocity gradient
 // over a step and the new density, advance stress, pressure, energy and history variables.
-// Pure function of one point's state (DESIGN.md "material/"): no MPI, no containers.
+// Pure function of one point's state (docs/design.md "Layers"): no MPI, no containers.
 #include "hvi/material/damage.hpp"
 #include "hvi/material/radial_return.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Ownership and ghosts for a table of items with positions (DESIGN.md "Parallel design").
+// Ownership and ghosts for a table of items with positions (docs/design.md "Parallel design").
 // rebuild() is called whenever the neighbour lists are rebuilt (items moved by half the skin):
 //   1. ghost rows are dropped;
 //   2. when forced, when the work cells are smaller than the interaction radius, or when the work

@@ -1,5 +1,5 @@
 #pragma once
-// Ownership of a hexahedral mesh (DESIGN.md "Parallel design"). The mesh is Lagrangian: its
+// Ownership of a hexahedral mesh (docs/design.md "Parallel design"). The mesh is Lagrangian: its
 // connectivity never changes, so it is partitioned once, on its element graph, not on spatial work
 // cells (which suit particles that move past each other). METIS cuts the dual graph whose edges are
 // shared faces (4 common nodes), so few elements touch the partition boundary and few nodes need

@@ -1,5 +1,5 @@
 #pragma once
-// A halo plan (Cabana's Halo, STYLE.md 4) over a FieldTable whose owned rows come first: ghost rows
+// A halo plan (Cabana's Halo, docs/design.md "Code style") over a FieldTable whose owned rows come first: ghost rows
 // are appended after the owned ones, and a PetscSF maps each ghost row (leaf) to its owner's row
 // (root). bcast() refreshes ghosts from owners; reduce_sum() adds ghost contributions into owners.
 #include <mpi.h>

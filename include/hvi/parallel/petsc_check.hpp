@@ -1,6 +1,6 @@
 #pragma once
 // PetscCall for code that is not itself a PETSc function: a PETSc error becomes a C++ exception
-// (STYLE.md 8: every PETSc call is checked).
+// (docs/design.md "Code style": every PETSc call is checked).
 #include <petscsys.h>
 
 #include <stdexcept>

@@ -1,5 +1,5 @@
 #pragma once
-// Moving rows of a FieldTable between ranks (Cabana's Distributor/migrate, STYLE.md 4): one
+// Moving rows of a FieldTable between ranks (Cabana's Distributor/migrate, docs/design.md "Code style"): one
 // all-to-all of packed rows. Receivers get rows grouped by source rank, each group in the order the
 // sender listed them. (The repeated owner -> ghost updates use PetscSF plans: halo_plan.hpp.)
 #include <mpi.h>

@@ -1,5 +1,5 @@
 #pragma once
-// The partition of space into work cells (DESIGN.md "Parallel design"): a uniform, unbounded grid of
+// The partition of space into work cells (docs/design.md "Parallel design"): a uniform, unbounded grid of
 // cubes no smaller than the largest interaction radius, each owned by one rank. Items take the rank
 // of the cell they are in, so a pair of interacting items always sits in the same or in adjacent
 // cells, and ghosts only ever come from the 26 cells around a rank's own.

@@ -1,5 +1,5 @@
 #pragma once
-// Verlet neighbour lists from a cell list, with a skin (thesis 3.3; DESIGN.md). The list is a half
+// Verlet neighbour lists from a cell list, with a skin (thesis 3.3; docs/design.md). The list is a half
 // list: every interacting pair appears once, under its owned member with the lower row (owned-owned
 // pairs) or under the owned member (owned-ghost pairs). A pair (a, b) is listed when
 //   |x_a - x_b| < support * (h_a + h_b)/2 + skin

@@ -16,7 +16,7 @@
 //   corrected symmetric:       dv_a/dt = sum_b m_b (sigma_a B_a + sigma_b B_b) grad_a W_ab / (rho_a rho_b)
 //   fluid (3.3.9):             dv_a/dt = sum_b m_b (sigma_b - sigma_a) grad_a W_ab / (rho_a rho_b)
 // each with the Monaghan-Gingold viscosity -m_b Pi_ab grad_a W_ab (3.3.23-25) and its heating.
-// Kernels take spans over owned + ghost rows and never communicate (DESIGN.md).
+// Kernels take spans over owned + ghost rows and never communicate (docs/design.md).
 #include <cstdint>
 #include <span>
 

@@ -11,7 +11,7 @@
 
 namespace hvi::sph {
 
-// Bits of the per-particle constraint mask (DECK.md [[boundary]] fix = ["x", "y", "z"]).
+// Bits of the per-particle constraint mask (docs/deck.md [[boundary]] fix = ["x", "y", "z"]).
 enum FixBits : std::uint8_t { kFixX = 1, kFixY = 2, kFixZ = 4 };
 
 struct ParticleColumns {
