@@ -5,6 +5,34 @@
 
 namespace hvi::contact {
 
+namespace {
+
+// r_a of the pair's contact distance.
+double contact_radius(const ParticleContactInput& in, const deck::ContactPair& pair, std::size_t a) {
+  const double size = pair.distance_basis == deck::DistanceBasis::Spacing ? in.spacing[a] : in.smoothing_length[a];
+  return std::min(0.5 * pair.contact_distance * size, in.cap[a]);
+}
+
+}  // namespace
+
+void cap_particle_contact_radii(const ParticleContactInput& in, std::span<double> cap) {
+  std::fill(cap.begin(), cap.begin() + static_cast<std::ptrdiff_t>(in.n_owned), HUGE_VAL);
+  const sph::NeighbourList& list = *in.list;
+  for (std::size_t a = 0; a < in.n_owned; ++a)
+    for (std::int32_t j = list.offsets[a]; j < list.offsets[a + 1]; ++j) {
+      const std::size_t b = static_cast<std::size_t>(list.neighbours[j]);
+      if (in.pair_of[in.body[a] * in.bodies + in.body[b]] < 0) continue;
+      double d2 = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        const double r = in.position[3 * a + c] - in.position[3 * b + c];
+        d2 += r * r;
+      }
+      const double half = 0.5 * std::sqrt(d2);
+      cap[a] = std::min(cap[a], half);
+      if (b < in.n_owned) cap[b] = std::min(cap[b], half);
+    }
+}
+
 ParticleContactResult calc_particle_contact_forces(const ParticleContactInput& in, std::span<double> force) {
   ParticleContactResult result;
   result.pair_force.assign(in.pairs.size(), {0, 0, 0});
@@ -23,10 +51,7 @@ ParticleContactResult calc_particle_contact_forces(const ParticleContactInput& i
         r[c] = in.position[3 * a + c] - in.position[3 * b + c];
         d2 += r[c] * r[c];
       }
-      const double scale = pair.distance_basis == deck::DistanceBasis::Spacing
-                               ? 0.5 * (in.spacing[a] + in.spacing[b])
-                               : 0.5 * (in.smoothing_length[a] + in.smoothing_length[b]);
-      const double reach = pair.contact_distance * scale;
+      const double reach = contact_radius(in, pair, a) + contact_radius(in, pair, b);
       if (d2 >= reach * reach || d2 == 0.0) continue;
       const double d = std::sqrt(d2);
       double n[3];

@@ -107,6 +107,18 @@ void parse_revolved(const TableReader& r, Shape& shape) {
   shape.axis = r.optional_direction("axis").value_or(shape.axis);
 }
 
+// The keys a plate with holes shares: its centre and normal, and how its bias mesh is graded.
+void parse_plate_placement_and_mesh(const TableReader& r, Shape& shape) {
+  shape.center = r.optional_vec3("center").value_or(shape.center);
+  shape.axis = r.optional_direction("normal").value_or(shape.axis);
+  if (r.has("bias") && r.has("radial_elements"))
+    r.fail("radial_elements", "give either bias or radial_elements, not both");
+  shape.bias = r.optional_number("bias", Range::at_least(1)).value_or(shape.bias);
+  if (const auto count = r.optional_integer("radial_elements", Range::closed(1, 1e6)))
+    shape.radial_elements = static_cast<int>(*count);
+  if (const auto count = r.optional_integer("layers", Range::closed(1, 1e6))) shape.layers = static_cast<int>(*count);
+}
+
 // A rectangular plate with a central hole (thesis 4.4.2), meshed with a bias towards the edges; the
 // hole's radius is read from `hole_key` (a hybrid plate's core_radius).
 void parse_plate_with_hole(const TableReader& r, Shape& shape, std::string_view hole_key = "hole_radius") {
@@ -124,14 +136,7 @@ void parse_plate_with_hole(const TableReader& r, Shape& shape, std::string_view 
   if (!(shape.hole_radius < half_side))
     r.fail(hole_key, "must be smaller than half the plate's smaller side (" + format_number(half_side) +
                               "), got " + format_number(shape.hole_radius));
-  shape.center = r.optional_vec3("center").value_or(shape.center);
-  shape.axis = r.optional_direction("normal").value_or(shape.axis);
-  if (r.has("bias") && r.has("radial_elements"))
-    r.fail("radial_elements", "give either bias or radial_elements, not both");
-  shape.bias = r.optional_number("bias", Range::at_least(1)).value_or(shape.bias);
-  if (const auto count = r.optional_integer("radial_elements", Range::closed(1, 1e6)))
-    shape.radial_elements = static_cast<int>(*count);
-  if (const auto count = r.optional_integer("layers", Range::closed(1, 1e6))) shape.layers = static_cast<int>(*count);
+  parse_plate_placement_and_mesh(r, shape);
 }
 
 // A plate with holes on a square pattern (thesis chapter 9): holes = [nx, ny] of hole_radius every
@@ -154,14 +159,7 @@ void parse_perforated_plate(const TableReader& r, Shape& shape) {
   if (!(shape.hole_radius < 0.5 * shape.pitch))
     r.fail("hole_radius", "must be smaller than half the pitch (" + format_number(0.5 * shape.pitch) + "), got " +
                               format_number(shape.hole_radius));
-  shape.center = r.optional_vec3("center").value_or(shape.center);
-  shape.axis = r.optional_direction("normal").value_or(shape.axis);
-  if (r.has("bias") && r.has("radial_elements"))
-    r.fail("radial_elements", "give either bias or radial_elements, not both");
-  shape.bias = r.optional_number("bias", Range::at_least(1)).value_or(shape.bias);
-  if (const auto count = r.optional_integer("radial_elements", Range::closed(1, 1e6)))
-    shape.radial_elements = static_cast<int>(*count);
-  if (const auto count = r.optional_integer("layers", Range::closed(1, 1e6))) shape.layers = static_cast<int>(*count);
+  parse_plate_placement_and_mesh(r, shape);
 }
 
 // A hexahedral mesh from a file; the format follows the extension unless `format` says it.

@@ -61,6 +61,7 @@ void Simulation::calc_particle_contact_forces() {
   in.material = p.i32(p.col.material);
   in.failed = p.u8(p.col.failed);
   in.wave_modulus = wave_modulus_;
+  in.cap = p.f64(p.col.pair_contact_cap);
   in.n_owned = p.n_owned;
   in.list = &contact_list_;
   in.pair_of = particle_pair_of_;
@@ -71,6 +72,14 @@ void Simulation::calc_particle_contact_forces() {
   if (contact_list_.offsets.size() != p.n_owned + 1) {  // no list yet: no SPH pass ran
     particle_contact_ = {};
     return;
+  }
+  if (!contact_caps_known_) {
+    // t = 0 (a restart brings them in the checkpoint): bodies placed within the contact distance
+    // of each other start in contact without force. Every rank's owned values go to the ghosts
+    // before any pair uses them, so both sides of a pair see the same distance.
+    contact::cap_particle_contact_radii(in, particles_.f64(p.col.pair_contact_cap));
+    decomposition_.halo().bcast(particles_.table, {p.col.pair_contact_cap});
+    contact_caps_known_ = true;
   }
   particle_contact_ = contact::calc_particle_contact_forces(in, particle_contact_force_);
   for (std::size_t k = 0; k < 3 * p.n_owned; ++k) coupling_force_[k] += particle_contact_force_[k];

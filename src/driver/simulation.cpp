@@ -40,6 +40,7 @@ Simulation::Simulation(const deck::Model& model, MPI_Comm comm, const std::strin
   support_ = sph::kernel_support(model_.sph.kernel);
   if (checkpoint) {
     restore(*checkpoint);
+    contact_caps_known_ = true;
   } else {
     create_particles(model_, materials_, particles_, comm_);
     if (std::any_of(model_.bodies.begin(), model_.bodies.end(),
@@ -50,13 +51,14 @@ Simulation::Simulation(const deck::Model& model, MPI_Comm comm, const std::strin
   setup_particle_pairs();
   if (std::any_of(model_.contacts.begin(), model_.contacts.end(),
                   [](const deck::ContactPair& p) { return p.kind == deck::ContactKind::Tied; })) {
+    // The ties of t = 0, or those of the checkpoint with their faces' ranks on this rank count.
     ties_ = std::make_unique<TieCoupling>(model_, comm_);
     if (checkpoint) {
       ties_->locate_segments(particles_, *fem_);
       if (rank_ == 0) ties_->set_released(restored_ties_released_);
-    }
-    else
+    } else {
       tied_counts_ = ties_->tie_particles(particles_, *fem_);
+    }
   }
   if (fem_ && std::any_of(model_.contacts.begin(), model_.contacts.end(),
                           [](const deck::ContactPair& p) { return p.segment_penalty(); })) {

@@ -44,6 +44,7 @@ ParticleSet::ParticleSet() {
   col.tie_offset = state("tie_offset", FieldType::F64, 1);
   // Recomputed after a restart (the elements' partition depends on the rank count).
   col.tie_rank = state("tie_rank", FieldType::I32, 1);
+  col.pair_contact_cap = state("pair_contact_cap", FieldType::F64, 1);
 
   col.sound_speed = scratch("sound_speed", 1);
   col.gradient_correction = scratch("gradient_correction", 6);  // B of the corrected kernel gradient

@@ -16,7 +16,7 @@
 #     this impact, and their comparison with it lost 2.6-2.8 g unnoticed);
 #   - the sphere rebounds: release_time exists, inside 15-40 us (the event lasts about 48 us, 7.1.2),
 #     and the release velocity lies in the thesis's band for the codes it compared, 15-70 m/s
-#     (FEM 15-35, SPH 20-70); measured 18.8 m/s;
+#     (FEM 15-35, SPH 20-70); measured 19.0 m/s;
 #   - the smoothed maximum surface force (7.2.1) is within 25 % of the analytic bound 1330 kN (7.3.2;
 #     the thesis's SOFT = 2 runs exceed the bound, as the penalty force rises with the velocity);
 #   - run.log's closing lines give the same hourglass shares, and no warning (none is above 10 %);

@@ -2,12 +2,14 @@
 // the particle penalty contact that two SPH solids get by default, the restitution is above 0.9 and
 // the contact lasts as long as Hertz's theory says, within 15 %:
 //   t_c = 2.868 (m*^2 / (R* E*^2 v))^(1/5),  m* = m/2, R* = R/2, E* = E / (2 (1 - nu^2)),
-// v the closing speed (Johnson, Contact Mechanics, 1985, 11.2; 27.5 us here). The spheres (R = 10 mm,
+// v the closing speed (Johnson, Contact Mechanics, 1985, 11.2; 27.5 us here; measured 27.2 us,
+// peak 115.9 kN against 109.9 kN, restitution 0.945). The spheres (R = 10 mm,
 // 1 mm spacing, steel_elastic) use the cylindrical distribution with the collision across its axis,
 // so the contact zone is a curved surface of particles (a cut lattice has a flat facet about
 // sqrt(R s) wide at its pole, a flat punch twice as stiff as Hertz's sphere). Also: the contact
 // force's peak within 15 % of Hertz's F_max = 4/3 E* sqrt(R*) d^(3/2), the energy error below 1e-3,
-// momentum conserved to 1e-12 of m v. The same with total-Lagrangian bodies (their contact pairs come
+// momentum conserved to 1e-12 of m v. Two blocks placed face to face, closer than the contact
+// distance, start in contact without force (they stay at rest). The same with total-Lagrangian bodies (their contact pairs come
 // from a list of the current positions, their bonds from the reference one). With kind = "none" the
 // spheres pass through each other untouched (the pairs leave the SPH sums and no contact replaces
 // them).
@@ -116,6 +118,37 @@ TEST(SphSphereCollision, PenaltyContactSeparatesAfterHertzContactTime) { expect_
 
 TEST(SphSphereCollision, TotalLagrangianSpheresToo) {
   expect_hertz("sphere_collision_tl", "[sph]\nformulation = \"total_lagrangian\"\n");
+}
+
+TEST(SphSphereCollision, BodiesPlacedInContactStartWithoutForce) {
+  const std::string dir = hvi::test::scratch_dir("blocks_in_contact_np" + std::to_string(hvi::test::comm_size()));
+  const hvi::deck::Model model = hvi::test::parse_deck_text(dir, "blocks.toml", R"(
+[run]
+end_time = 1.0
+[[material]]
+name = "steel"
+include = "materials/steel_elastic.toml"
+[[body]]
+name = "lower"
+material = "steel"
+spacing = 1e-3
+shape = { kind = "box", min = [0, 0, -5e-3], max = [5e-3, 5e-3, 0] }
+[[body]]
+name = "upper"
+material = "steel"
+spacing = 1e-3
+shape = { kind = "box", min = [0, 0, -0.3e-3], max = [5e-3, 5e-3, 4.7e-3] }
+)");
+  hvi::driver::Simulation sim(model, MPI_COMM_WORLD);
+  double worst = 0.0;
+  for (int step = 0; step < 50; ++step) {
+    sim.compute_forces();
+    sim.kick(false);
+    worst = std::max(worst, sim.totals().kinetic);
+    sim.drift();
+  }
+  if (hvi::test::comm_rank() == 0) std::printf("blocks placed in contact: kinetic energy at most %.2e J\n", worst);
+  EXPECT_LT(worst, 1e-20) << "bodies 0.7 spacings apart (contact distance 1.5) must not be pushed apart";
 }
 
 TEST(SphSphereCollision, NoneLetsThemPassThrough) {

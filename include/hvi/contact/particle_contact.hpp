@@ -1,7 +1,7 @@
 #pragma once
 // Penalty contact between the particles of two SPH bodies (thesis 4.2.9-4.2.10, LS-DYNA's SPH-to-SPH
 // coupling). Two particles a, b of bodies in a penalty pair closer than the contact distance
-//   d_c = contact_distance x (s_a + s_b)/2     (or x (h_a + h_b)/2, deck distance_basis)
+//   d_c = r_a + r_b,  r_a = min(contact_distance x s_a / 2 (or x h_a / 2, deck distance_basis), cap_a),
 // are pushed apart along n = (x_a - x_b)/|x_a - x_b| by a spring-dashpot (4.2.9-4.2.10):
 //   f_n = max(0, k (d_c - d) - c v_n),  k = penalty_scale x K_ab x (s_a + s_b)/2,
 //   c = damping x 2 sqrt(k m*),  m* = m_a m_b / (m_a + m_b),  v_n = (v_a - v_b) . n,
@@ -10,7 +10,10 @@
 // wall's, walls.hpp), so the spring's frequency is about sqrt(2 penalty_scale) c / s. The normal
 // force never pulls (no adhesion: the bodies separate as soon as they move apart). Coulomb
 // friction opposes the tangential relative velocity with at most friction x f_n, and never more than
-// stops the relative sliding of the pair within the kick.
+// stops the relative sliding of the pair within the kick. cap_a is half the distance at t = 0 from a
+// to the nearest particle of a body it is in penalty contact with: bodies placed closer than the
+// contact distance start in contact without force (LS-DYNA's "ignore initial penetration"), and a
+// pair only pushes once it comes closer than it started.
 //
 // The pairs come from a half neighbour list (sph/neighbour_list.hpp) holding only the candidate pairs
 // of penalty body pairs: the SPH sums never see them, so the two bodies are free surfaces to each
@@ -36,6 +39,7 @@ struct ParticleContactInput {
   std::span<const std::int32_t> material;
   std::span<const std::uint8_t> failed;        // a failed particle takes part in no contact
   std::span<const double> wave_modulus;        // per material: rho0 c^2
+  std::span<const double> cap;                 // [n_total] cap_a (HUGE_VAL: none)
   std::size_t n_owned = 0;
   const sph::NeighbourList* list = nullptr;    // the candidate pairs
   // The pairs' settings: pair_of[a * bodies + b] indexes `pairs` (-1: none) for body indices a, b.
@@ -56,5 +60,9 @@ struct ParticleContactResult {
 
 // Adds the contact forces to `force` ([3 n_total]; rows >= n_owned are scratch).
 ParticleContactResult calc_particle_contact_forces(const ParticleContactInput& in, std::span<double> force);
+
+// At t = 0: cap[a] = half the distance from owned row a to its nearest listed partner in a penalty
+// pair (HUGE_VAL without one). The caller delivers the owned values to the ghosts.
+void cap_particle_contact_radii(const ParticleContactInput& in, std::span<double> cap);
 
 }  // namespace hvi::contact

@@ -285,8 +285,9 @@ struct ContactPair {
   double penalty_scale = 1.0;            // f_sf of 4.2.8 (segments); PFACT of 4.2.9 (particle pairs)
   double damping = 0.0;                  // viscous damping, fraction of critical (4.2.12)
   double friction = 0.0;                 // Coulomb coefficient (static = dynamic)
-  // Particle pairs: in contact when closer than contact_distance x (s_a + s_b)/2 (or x (h_a + h_b)/2).
-  double contact_distance = 1.0;
+  // Particle pairs: in contact when closer than contact_distance x (s_a + s_b)/2 (or x (h_a + h_b)/2),
+  // or than they were at t = 0 (contact/particle_contact.hpp).
+  double contact_distance = 1.5;
   DistanceBasis distance_basis = DistanceBasis::Spacing;
   // Tied: a particle within this distance of the FE surface is tied (none: its own spacing).
   std::optional<double> tie_tolerance;

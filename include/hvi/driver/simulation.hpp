@@ -225,6 +225,7 @@ class Simulation {
   std::vector<int> particle_pair_of_;
   std::vector<deck::ContactPair> particle_pairs_;
   bool drops_pairs_ = false;  // some pair of SPH bodies is "none"
+  bool contact_caps_known_ = false;  // pair_contact_cap has been set (t = 0, or a checkpoint)
   contact::ParticleContactResult particle_contact_;
   std::unique_ptr<TieCoupling> ties_;  // null without a tied pair
   std::vector<std::int64_t> tied_counts_;
@@ -245,7 +246,6 @@ class Simulation {
   std::vector<double> gradient_scratch_;
   std::vector<std::uint8_t> pair_active_;  // empty while no particle nearby has failed
   std::vector<double> zero_stress_;         // total-Lagrangian viscosity pass: no stress
-  double max_displacement_ = 0.0, max_h_growth_ = 0.0;
 };
 
 }  // namespace hvi::driver

@@ -24,6 +24,9 @@ struct ParticleColumns {
   // Tie with offset (driver/ties.hpp): 1 + the segment id (6 element + face) the particle is tied
   // to, 0 when it is free; its local coordinates and offset there; the rank owning that element.
   int tie_segment, tie_xi, tie_eta, tie_offset, tie_rank;
+  // The largest contact radius of the particle against other SPH bodies: half its distance at t = 0
+  // to the nearest particle of a body it is in penalty contact with (contact/particle_contact.hpp).
+  int pair_contact_cap;
   // Per-step scratch
   int sound_speed, gradient_correction, pair_stress, acceleration, deformation_gradient, reference_density, velocity_gradient, heating_rate, signal_rate;
   int position_at_build, smoothing_length_at_build;
