@@ -60,6 +60,13 @@ double parse_number(const std::string& option, const std::string& value) {
   return x;
 }
 
+bool is_hvi_option(const std::string& arg) {
+  for (const char* option : {"--help", "--version", "--out", "--restart", "--max-steps", "--path", "--rate", "--to",
+                             "--temperature", "--steps"})
+    if (arg == option) return true;
+  return hvi::analysis::is_fragments_option(arg);
+}
+
 CommandLine parse_command_line(int argc, char** argv) {
   CommandLine cl;
   cl.petsc_args.push_back(argv[0]);
@@ -93,6 +100,10 @@ CommandLine parse_command_line(int argc, char** argv) {
     } else if (arg.rfind("--", 0) == 0) {
       throw hvi::InputError({"command line", 0, 0}, arg, "unknown option (see hvi --help)");
     } else if (arg.size() > 1 && arg[0] == '-') {
+      // hvi's own options have two dashes; one dash would hand them to PETSc, which ignores what
+      // it does not know, and the whole run would start without them.
+      if (const std::string own = "-" + arg; is_hvi_option(own))
+        throw hvi::InputError({"command line", 0, 0}, arg, "unknown option; did you mean " + own + "?");
       cl.petsc_args.push_back(argv[i]);
       // A PETSc option's value, when the next word is not an option itself.
       if (i + 1 < argc && argv[i + 1][0] != '-') cl.petsc_args.push_back(argv[++i]);
@@ -146,6 +157,19 @@ int execute(const CommandLine& cl, MPI_Comm comm) {
   return hvi::kExitOk;
 }
 
+// A single-dash option that neither hvi nor PETSc took (a typo such as -log_veiw) is said at the end,
+// as PETSc's -options_left would.
+void report_unused_petsc_options() {
+  PetscInt count = 0;
+  char** names = nullptr;
+  char** values = nullptr;
+  if (PetscOptionsLeftGet(nullptr, &count, &names, &values) != 0) return;
+  for (PetscInt k = 0; k < count; ++k)
+    hvi::log_info(std::string("warning: option -") + names[k] + (values[k] ? std::string(" ") + values[k] : "") +
+                  " was not used (neither an hvi option nor one PETSc knows; see hvi --help)");
+  PetscOptionsLeftRestore(nullptr, &count, &names, &values);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -180,6 +204,7 @@ int main(int argc, char** argv) {
     std::cerr << "hvi: error: " << error.what() << std::endl;
     MPI_Abort(MPI_COMM_WORLD, hvi::kExitOther);
   }
+  report_unused_petsc_options();
   hvi::Log::instance().close_file();
   PetscFinalize();
   MPI_Finalize();

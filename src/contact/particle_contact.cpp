@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hvi/sph/kernels.hpp"
+
 namespace hvi::contact {
 
 namespace {
@@ -31,6 +33,44 @@ void cap_particle_contact_radii(const ParticleContactInput& in, std::span<double
       cap[a] = std::min(cap[a], half);
       if (b < in.n_owned) cap[b] = std::min(cap[b], half);
     }
+}
+
+std::vector<ParticleOverlap> find_particle_overlaps(const ParticleContactInput& in) {
+  const std::size_t pairs = in.pairs.size();
+  // Per owned particle and pair: the other body's colour sum_b V_b W(x_a - x_b, h_b) and the same
+  // weighted by s_b (for the depth).
+  std::vector<double> colour(in.n_owned * pairs, 0.0), weighted_spacing(in.n_owned * pairs, 0.0);
+  const auto add = [&](std::size_t row, std::size_t other, int pair, double r) {
+    if (row >= in.n_owned) return;
+    const double w = in.mass[other] / in.density[other] * sph::kernel_value<sph::CubicSpline>(r, in.smoothing_length[other]);
+    colour[row * pairs + pair] += w;
+    weighted_spacing[row * pairs + pair] += w * in.spacing[other];
+  };
+  const sph::NeighbourList& list = *in.list;
+  for (std::size_t a = 0; a < in.n_owned; ++a)
+    for (std::int32_t j = list.offsets[a]; j < list.offsets[a + 1]; ++j) {
+      const std::size_t b = static_cast<std::size_t>(list.neighbours[j]);
+      const int pair = in.pair_of[in.body[a] * in.bodies + in.body[b]];
+      if (pair < 0) continue;
+      double d2 = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        const double r = in.position[3 * a + c] - in.position[3 * b + c];
+        d2 += r * r;
+      }
+      add(a, b, pair, std::sqrt(d2));
+      add(b, a, pair, std::sqrt(d2));
+    }
+  std::vector<ParticleOverlap> overlap(pairs);
+  for (std::size_t a = 0; a < in.n_owned; ++a)
+    for (std::size_t k = 0; k < pairs; ++k) {
+      const double C = colour[a * pairs + k];
+      if (C <= kInsideColour) continue;
+      const double s_other = weighted_spacing[a * pairs + k] / C;
+      overlap[k].count += 1;
+      overlap[k].depth = std::max(overlap[k].depth, (std::min(C, 1.0) - kInsideColour) / kColourSlope * s_other +
+                                                        0.5 * in.spacing[a]);
+    }
+  return overlap;
 }
 
 ParticleContactResult calc_particle_contact_forces(const ParticleContactInput& in, std::span<double> force) {

@@ -6,12 +6,6 @@ namespace hvi::deck::detail {
 
 namespace {
 
-std::vector<std::string> names_of(const std::vector<Body>& bodies) {
-  std::vector<std::string> names;
-  for (const Body& body : bodies) names.push_back(body.name);
-  return names;
-}
-
 std::optional<Shape> optional_region(const TableReader& entry) {
   if (auto region = entry.optional_table("region")) return parse_shape(*region, ShapeUse::Region);
   return std::nullopt;
@@ -22,12 +16,13 @@ std::optional<Shape> optional_region(const TableReader& entry) {
 std::vector<Wall> parse_walls(const TableReader& deck) {
   std::vector<Wall> walls;
   for (const TableReader& entry : deck.array_of_tables("wall")) {
-    entry.reject_unknown_keys({"point", "normal", "friction", "penalty"});
+    entry.reject_unknown_keys({"point", "normal", "friction", "penalty", "allow_initial_penetration"});
     Wall wall;
     wall.point = entry.vec3("point");
     wall.normal = entry.direction("normal");
     wall.friction = entry.optional_number("friction", Range::at_least(0)).value_or(wall.friction);
     wall.penalty = entry.optional_number("penalty", Range::above(0)).value_or(wall.penalty);
+    wall.allow_initial_penetration = entry.optional_bool("allow_initial_penetration").value_or(false);
     wall.where = entry.location();
     walls.push_back(wall);
   }

@@ -53,7 +53,7 @@ std::vector<ContactPair> parse_contacts(const TableReader& deck, const std::vect
   std::vector<std::pair<int, int>> set_by_entry;
   for (const TableReader& entry : deck.array_of_tables("contact")) {
     entry.reject_unknown_keys({"bodies", "kind", "penalty_scale", "damping", "friction", "contact_distance",
-                               "distance_basis", "tolerance"});
+                               "distance_basis", "tolerance", "allow_initial_penetration"});
     const std::vector<std::string> two = entry.name_list("bodies", names.allowed());
     if (two.size() > 2)
       entry.fail("bodies", "must name two different [[body]] entries (a pair) or one FE body (its self-contact)");
@@ -125,6 +125,7 @@ std::vector<ContactPair> parse_contacts(const TableReader& deck, const std::vect
     applies("penalty_scale", penalty_pair, "a penalty pair");
     applies("damping", penalty_pair, "a penalty pair");
     applies("friction", penalty_pair, "a penalty pair");
+    applies("allow_initial_penetration", penalty_pair, "a penalty pair");
 
     const double max_scale = any_particle_pair && !std::any_of(set.begin(), set.end(), [&](const ContactPair* p) {
       return penalty_pair(p) && !particle_pair(p);
@@ -146,6 +147,8 @@ std::vector<ContactPair> parse_contacts(const TableReader& deck, const std::vect
                          (basis.value_or(DistanceBasis::Spacing) == DistanceBasis::Spacing ? sph.h_factor : 1.0);
     const std::optional<double> distance =
         any_particle_pair ? entry.optional_number("contact_distance", Range::left_open(0, reach)) : std::nullopt;
+    const std::optional<bool> allow_penetration =
+        any_penalty_pair ? entry.optional_bool("allow_initial_penetration") : std::nullopt;
     const std::optional<double> tolerance =
         entry.has("tolerance") ? entry.optional_number("tolerance", Range::above(0)) : std::nullopt;
     for (ContactPair* pair : set) {
@@ -153,6 +156,7 @@ std::vector<ContactPair> parse_contacts(const TableReader& deck, const std::vect
         pair->penalty_scale = scale.value_or(pair->penalty_scale);
         pair->damping = damping.value_or(pair->damping);
         pair->friction = friction.value_or(pair->friction);
+        pair->allow_initial_penetration = allow_penetration.value_or(pair->allow_initial_penetration);
       }
       if (particle_pair(pair)) {
         pair->distance_basis = basis.value_or(pair->distance_basis);

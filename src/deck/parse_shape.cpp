@@ -164,8 +164,9 @@ void parse_perforated_plate(const TableReader& r, Shape& shape) {
 
 // A hexahedral mesh from a file; the format follows the extension unless `format` says it.
 void parse_mesh_file(const TableReader& r, Shape& shape) {
-  r.reject_unknown_keys({"kind", "file", "format"});
+  r.reject_unknown_keys({"kind", "file", "format", "scale"});
   const std::filesystem::path file = r.string("file");
+  shape.mesh_scale = r.optional_number("scale", Range::above(0)).value_or(1.0);
   shape.mesh_file = file.is_absolute() ? file.string() : (std::filesystem::path(r.file()).parent_path() / file).string();
   if (const auto format = r.optional_choice("format", kMeshFormats)) {
     shape.mesh_format = *format;

@@ -33,6 +33,29 @@ void Simulation::couple() {
   if (!particle_pairs_.empty()) calc_particle_contact_forces();
   if (contact_) calc_segment_contact_forces();
   if (ties_) transfer_tie_loads();
+  initial_contacts_recorded_ = true;
+}
+
+std::vector<PairPenetration> Simulation::initial_penetrations() const {
+  std::vector<PairPenetration> found;
+  if (!initial_contacts_recorded_ || restored_) return found;
+  const auto same = [](const deck::ContactPair& a, const deck::ContactPair& b) {
+    return a.first == b.first && a.second == b.second;
+  };
+  for (const deck::ContactPair& pair : contact_pairs()) {
+    PairPenetration local;
+    for (std::size_t k = 0; k < particle_pairs_.size() && k < initial_particle_overlap_.size(); ++k)
+      if (same(particle_pairs_[k], pair)) local = {initial_particle_overlap_[k].count, initial_particle_overlap_[k].depth};
+    if (contact_)
+      for (std::size_t k = 0; k < contact_->pairs().size() && k < initial_segment_penetration_.size(); ++k)
+        if (same(contact_->pairs()[k], pair)) local = initial_segment_penetration_[k];
+    long long count = local.count, total = 0;
+    double depth = 0.0;
+    MPI_Allreduce(&count, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+    MPI_Allreduce(&local.depth, &depth, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    found.push_back({total, depth});
+  }
+  return found;
 }
 
 void Simulation::transfer_tie_loads() {
@@ -57,6 +80,7 @@ void Simulation::calc_particle_contact_forces() {
   in.mass = p.f64(p.col.mass);
   in.spacing = p.f64(p.col.spacing);
   in.smoothing_length = p.f64(p.col.smoothing_length);
+  in.density = p.f64(p.col.density);
   in.body = p.i32(p.col.body);
   in.material = p.i32(p.col.material);
   in.failed = p.u8(p.col.failed);
@@ -78,6 +102,7 @@ void Simulation::calc_particle_contact_forces() {
     // of each other start in contact without force. Every rank's owned values go to the ghosts
     // before any pair uses them, so both sides of a pair see the same distance.
     contact::cap_particle_contact_radii(in, particles_.f64(p.col.pair_contact_cap));
+    initial_particle_overlap_ = contact::find_particle_overlaps(in);
     decomposition_.halo().bcast(particles_.table, {p.col.pair_contact_cap});
     contact_caps_known_ = true;
   }
@@ -142,6 +167,7 @@ void Simulation::calc_segment_contact_forces() {
     slave_rows_.push_back(static_cast<std::int32_t>(i));
   }
   contact_->compute(slaves_, segments_, slave_force_, reactions_, slave_depth_, slave_stick_);
+  if (!initial_contacts_recorded_) initial_segment_penetration_ = contact_->pair_penetration();
   // Each slave's engaged depth and stick for the next step; a node or particle that is no slave now
   // (not on the surface, failed) is out of contact.
   std::span<double> node_depth = fem_->contact_depth(), particle_depth = particles_.f64(p.col.contact_depth);

@@ -58,10 +58,6 @@ double sum_in_id_order(const std::vector<IdTerm>& terms, MPI_Comm comm) {
   return sum;
 }
 
-bool in_region(const std::optional<deck::Shape>& region, const double* x) {
-  return !region || geometry::shape_contains(*region, {x[0], x[1], x[2]});
-}
-
 // Rows sorted by global id, so that every rank count numbers its rows (and sums its forces) in
 // the same order.
 void sort_by_id(FieldTable& table, int id_column) {
@@ -305,7 +301,7 @@ void FemDomain::apply_initial_conditions(const deck::Model& model) {
   for (const deck::Initial& init : model.initials) {
     if (init.velocity || init.angular_velocity)
       for (std::size_t n = 0; n < nodes_.n_owned; ++n)
-        if (node_body[n] == init.body && in_region(init.region, &x0[3 * n])) {
+        if (node_body[n] == init.body && geometry::in_region(init.region, &x0[3 * n])) {
           const deck::Vec3 now = init.velocity_at(&x0[3 * n], {v[3 * n], v[3 * n + 1], v[3 * n + 2]});
           for (int c = 0; c < 3; ++c) v[3 * n + c] = now[c];
         }
@@ -313,11 +309,11 @@ void FemDomain::apply_initial_conditions(const deck::Model& model) {
     std::vector<IdTerm> inside;  // (element id, mass)
     const auto id = elements_.id();
     for (std::size_t i = 0; i < elements_.n_owned; ++i)
-      if (element_body[i] == init.body && in_region(init.region, &centroid[3 * i])) inside.push_back({id[i], mass[i]});
+      if (element_body[i] == init.body && geometry::in_region(init.region, &centroid[3 * i])) inside.push_back({id[i], mass[i]});
     const double region_mass = sum_in_id_order(inside, comm_);
     if (!(region_mass > 0.0)) continue;
     for (std::size_t i = 0; i < elements_.n_owned; ++i) {
-      if (element_body[i] != init.body || !in_region(init.region, &centroid[3 * i])) continue;
+      if (element_body[i] != init.body || !geometry::in_region(init.region, &centroid[3 * i])) continue;
       for (int g = 0; g < P; ++g) e[P * i + g] += *init.internal_energy / region_mass;
       heated[i] = 1;
     }
@@ -344,7 +340,7 @@ void FemDomain::apply_constraints(const deck::Model& model) {
   auto v = nodes_.f64(col.velocity);
   for (const deck::Boundary& bc : model.boundaries)
     for (std::size_t n = 0; n < nodes_.n_owned; ++n) {
-      if (body[n] != bc.body || !in_region(bc.region, &x0[3 * n])) continue;
+      if (body[n] != bc.body || !geometry::in_region(bc.region, &x0[3 * n])) continue;
       for (int c = 0; c < 3; ++c) {
         if (!bc.fix[c]) continue;
         mask[n] |= static_cast<std::uint8_t>(1u << c);

@@ -13,10 +13,6 @@ namespace hvi::driver {
 
 namespace {
 
-bool in_region(const std::optional<deck::Shape>& region, const double* x) {
-  return !region || geometry::shape_contains(*region, {x[0], x[1], x[2]});
-}
-
 void apply_initial_conditions(const deck::Model& model, sph::ParticleSet& p, MPI_Comm comm) {
   const std::size_t n = p.n_owned;
   const auto x0 = p.f64(p.col.initial_position);
@@ -27,11 +23,11 @@ void apply_initial_conditions(const deck::Model& model, sph::ParticleSet& p, MPI
   for (const deck::Initial& init : model.initials) {
     double local_mass = 0.0;
     for (std::size_t i = 0; i < n; ++i)
-      if (body[i] == init.body && in_region(init.region, &x0[3 * i])) local_mass += mass[i];
+      if (body[i] == init.body && geometry::in_region(init.region, &x0[3 * i])) local_mass += mass[i];
     double region_mass = 0.0;
     MPI_Allreduce(&local_mass, &region_mass, 1, MPI_DOUBLE, MPI_SUM, comm);
     for (std::size_t i = 0; i < n; ++i) {
-      if (body[i] != init.body || !in_region(init.region, &x0[3 * i])) continue;
+      if (body[i] != init.body || !geometry::in_region(init.region, &x0[3 * i])) continue;
       if (init.velocity || init.angular_velocity) {
         const deck::Vec3 now = init.velocity_at(&x0[3 * i], {v[3 * i], v[3 * i + 1], v[3 * i + 2]});
         for (int c = 0; c < 3; ++c) v[3 * i + c] = now[c];
@@ -50,7 +46,7 @@ void apply_constraints(const deck::Model& model, sph::ParticleSet& p) {
   auto v = p.f64(p.col.velocity);
   for (const deck::Boundary& bc : model.boundaries)
     for (std::size_t i = 0; i < n; ++i) {
-      if (body[i] != bc.body || !in_region(bc.region, &x0[3 * i])) continue;
+      if (body[i] != bc.body || !geometry::in_region(bc.region, &x0[3 * i])) continue;
       for (int c = 0; c < 3; ++c) {
         if (!bc.fix[c]) continue;
         mask[i] |= static_cast<std::uint8_t>(1u << c);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "hvi/analysis/fragment_files.hpp"
 #include "hvi/core/error.hpp"
@@ -14,8 +15,10 @@
 #include "hvi/driver/closing_report.hpp"
 #include "hvi/driver/fragment_detection.hpp"
 #include "hvi/driver/impact_metrics_output.hpp"
+#include "hvi/driver/model_size.hpp"
 #include "hvi/driver/progress.hpp"
 #include "hvi/driver/schedule.hpp"
+#include "hvi/driver/setup_checks.hpp"
 #include "hvi/driver/simulation.hpp"
 #include "hvi/driver/summary.hpp"
 #include "hvi/io/checkpoint.hpp"
@@ -166,11 +169,14 @@ class Outputs {
     MPI_Comm_rank(comm_, &rank_);
   }
 
-  void write_fields(const Simulation& sim) {
+  // emergency: the state a numerical failure stopped at, which may hold NaN, with its velocities
+  // v^{n-1/2}; no fragment analysis runs on it (the fragment column is -1).
+  void write_fields(const Simulation& sim, bool emergency = false) {
     ScopedPhase phase(Phase::Output);
     const std::string file_name = output_name(schedule_.output_index);
     std::vector<std::int64_t> fragment;
-    if (model_.fragments) fragment = write_fragment_table(sim);
+    if (model_.fragments)
+      fragment = emergency ? std::vector<std::int64_t>(sim.particles().n_owned, -1) : write_fragment_table(sim);
     {
       io::H5File file = io::H5File::create((fs::path(dir_) / file_name).string(), comm_);
       file.write_attribute("/", "time", sim.clock().time);
@@ -179,10 +185,22 @@ class Outputs {
       MPI_Comm_size(comm_, &size);
       file.write_attribute("/", "ranks", size);
       file.write_attribute("/", "hvi_version", std::string(HVI_VERSION));
-      io::write_particles(file, sim.particles(), sim.velocity_at_step(), extras_, rank_, fragment);
-      if (const FemDomain* fem = sim.fem())
-        io::write_mesh(file,
-                       {&fem->nodes(), &fem->elements(), fem->velocity_at_step(), fem->node_file_rows(), rank_});
+      // The emergency output has the state's v^{n-1/2}: the failure may have come before the
+      // step's kick gave v^n.
+      const sph::ParticleSet& p = sim.particles();
+      const bool synchronised = !emergency;
+      io::write_particles(file, p,
+                          synchronised ? std::span<const double>(sim.velocity_at_step())
+                                       : p.f64(p.col.velocity).first(3 * p.n_owned),
+                          extras_, rank_, fragment);
+      if (const FemDomain* fem = sim.fem()) {
+        const fem::NodeSet& nodes = fem->nodes();
+        const bool nodes_synchronised = !emergency;
+        io::write_mesh(file, {&nodes, &fem->elements(),
+                              nodes_synchronised ? std::span<const double>(fem->velocity_at_step())
+                                                 : nodes.f64(nodes.col.velocity).first(3 * nodes.n_owned),
+                              fem->node_file_rows(), rank_});
+      }
       file.close();
     }
     const FemDomain* fem = sim.fem();
@@ -319,18 +337,50 @@ deck::Model load_model(const RunOptions& options, MPI_Comm comm) {
 
 void check(const RunOptions& options, MPI_Comm comm) {
   const deck::Model model = load_model(options, comm);
+  const ModelSize size = estimate_model_size(model);
+  refuse_models_that_cannot_fit(model, size, comm);
   Simulation sim(model, comm);
+  // The first force pass, as the run's: the contact finds the bodies' initial penetration.
+  sim.compute_forces();
+  const SetupReport report = inspect_setup(sim);
   print_model_summary(model, sim);
+  int ranks = 1;
+  MPI_Comm_size(comm, &ranks);
+  log_info(describe_model_size(size, ranks));
+  for (const std::string& line : describe_setup(model, report)) log_info(line);
+  for (const std::string& line : unit_warnings(model, report)) log_info(line);
+  enforce_setup(model, report);
 }
 
 void run(const RunOptions& options, MPI_Comm comm) {
   const deck::Model model = load_model(options, comm);
+  const ModelSize model_size = estimate_model_size(model);
+  refuse_models_that_cannot_fit(model, model_size, comm);
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   // Everything that can still be bad input (particle generation, the checkpoint's rows) is done
   // before the output folder is touched.
   Simulation sim(model, comm, options.restart ? &*options.restart : nullptr);
+  // A new run's first force pass comes before the output folder: the set-up checks need the
+  // penetrations its contact finds. A numerical failure in it still gets its folder and its
+  // emergency files (below).
+  std::optional<NumericalError> first_pass_failure;
+  std::vector<std::string> setup_lines;
+  if (!options.restart) {
+    try {
+      sim.compute_forces();
+    } catch (const NumericalError& failure) {
+      first_pass_failure = failure;
+    }
+    if (!first_pass_failure) {
+      const SetupReport report = inspect_setup(sim);
+      enforce_setup(model, report);
+      setup_lines = describe_setup(model, report);
+      for (const std::string& line : unit_warnings(model, report)) setup_lines.push_back(line);
+    }
+  }
+  bool forces_ready = !options.restart;
   make_output_dir(model.output.dir, comm);
   Log::instance().open_file((fs::path(model.output.dir) / "run.log").string(), options.restart.has_value());
   const std::string digest = deck::source_digest(model);
@@ -345,17 +395,20 @@ void run(const RunOptions& options, MPI_Comm comm) {
                             options.restart ? sim.clock().step : -1);
 
   log_info("hvi " + std::string(HVI_VERSION) + ": " + (model.title.empty() ? options.deck : model.title));
-  for (const deck::ContactPair& pair : model.contacts) log_info(describe_contact(model, pair));
-  if (const TieCoupling* ties = sim.ties(); ties && !sim.tied_counts().empty())
-    for (std::size_t k = 0; k < ties->pairs().size(); ++k)
-      log_info("ties " + model.bodies[ties->pairs()[k].first].name + " -> " + model.bodies[ties->pairs()[k].second].name +
-               ": " + std::to_string(sim.tied_counts()[k]) + " particles tied to its faces with their offsets");
+  // A new run opens with what hvi check prints (the model summary); a restart names its pairs.
+  if (options.restart) {
+    for (const deck::ContactPair& pair : model.contacts) log_info(describe_contact(model, pair));
+  } else {
+    print_model_summary(model, sim);
+    log_info(describe_model_size(model_size, size));
+  }
   const std::string mesh = sim.fem() ? ", " + std::to_string(sim.fem()->global_elements()) + " elements and " +
                                            std::to_string(sim.fem()->global_nodes()) + " nodes"
                                      : std::string();
   log_info(std::to_string(sim.global_particle_count()) + " particles" + mesh + " on " + std::to_string(size) +
            (size == 1 ? " rank" : " ranks") + ", end time " + format_seconds(model.run.end_time) + ", output in " +
            model.output.dir + (options.restart ? ", restarted from " + *options.restart : ""));
+  for (const std::string& line : setup_lines) log_info(line);
 
   Progress progress(model, sim.clock());
   const std::int64_t first_step = sim.clock().step;
@@ -367,12 +420,14 @@ void run(const RunOptions& options, MPI_Comm comm) {
     return c.time >= model.run.end_time * (1.0 - 1e-12) || (model.run.max_steps && c.step >= *model.run.max_steps);
   };
   try {
+    if (first_pass_failure) throw *first_pass_failure;
     while (true) {
       const bool last = finished();
       const Clock& clock = sim.clock();
       if (clock.step > first_step && (last || schedule.checkpoint_due(clock.time, model.checkpoint)))
         outputs.write_checkpoint(sim, digest);
-      sim.compute_forces();  // decides dt^{n+1/2}
+      if (!forces_ready) sim.compute_forces();  // decides dt^{n+1/2}
+      forces_ready = false;
       if (clock.step == first_step) first_dt = clock.dt;
       if (model.run.dt_min > 0.0 && clock.dt < model.run.dt_min && !last)
         throw NumericalError("time step " + format_seconds(clock.dt) + " fell below dt_min = " +
@@ -424,6 +479,8 @@ void run(const RunOptions& options, MPI_Comm comm) {
     log_error("error: " + std::string(failure.what()));
     log_error("writing an emergency checkpoint of the state at step " + std::to_string(sim.clock().step));
     outputs.write_checkpoint(sim, digest);
+    log_error("and a field output of it (" + output_name(schedule.output_index) + ")");
+    outputs.write_fields(sim, true);
     throw;
   }
   write_impact_metrics(sim, history_path, (fs::path(model.output.dir) / "metrics.csv").string());

@@ -69,6 +69,7 @@ void SegmentContact::compute(std::span<const contact::Slave> slaves, std::span<c
   slave_stick.assign(3 * slaves.size(), 0.0);
   reactions.clear();
   for (auto& f : pair_force_) f = {0, 0, 0};
+  pair_penetration_.assign(pairs_.size(), {});
 
   // Every rank's slave box (empty: lo > hi) and largest slave radius.
   constexpr double kHuge = std::numeric_limits<double>::max();
@@ -121,6 +122,10 @@ void SegmentContact::compute(std::span<const contact::Slave> slaves, std::span<c
     slave_depth[hit.slave] = hit.penetration;
     for (int c = 0; c < 3; ++c) slave_stick[3 * hit.slave + c] = hit.stick[c];
     const int p = pair_of(slave.body, segment.body);
+    if (-hit.gap > overlap_threshold(slave, segment)) {
+      pair_penetration_[p].count += 1;
+      pair_penetration_[p].depth = std::max(pair_penetration_[p].depth, -hit.gap);
+    }
     if (pairs_[p].first == pairs_[p].second) {
       // Self-contact: the body's forces on itself cancel, and so would the sum over its slaves (the
       // two sides of a fold push each other apart); its size is the sum of the hits' magnitudes.

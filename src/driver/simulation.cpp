@@ -40,6 +40,7 @@ Simulation::Simulation(const deck::Model& model, MPI_Comm comm, const std::strin
   support_ = sph::kernel_support(model_.sph.kernel);
   if (checkpoint) {
     restore(*checkpoint);
+    restored_ = true;
     contact_caps_known_ = true;
   } else {
     create_particles(model_, materials_, particles_, comm_);
@@ -174,7 +175,8 @@ void Simulation::compute_forces() {
 }
 
 void Simulation::decide_time_step() {
-  StepLimits limits;
+  StepLimits& limits = step_limits_;
+  limits = {};
   if (particles_present_) limits.particles = calc_time_step_for_particles();
   if (fem_) limits.elements = fem_->time_step();
   limits.coupling = std::min(spring_step_limit(model_.effective_cfl(), wall_.stiffest_frequency),

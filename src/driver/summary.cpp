@@ -1,5 +1,6 @@
 #include "hvi/driver/summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -7,6 +8,7 @@
 
 #include "hvi/core/log.hpp"
 #include "hvi/geometry/particles_from_shape.hpp"
+#include "hvi/material/material_point.hpp"
 
 namespace hvi::driver {
 
@@ -24,6 +26,88 @@ const char* distribution_name(deck::Distribution d) {
 }
 
 std::string number(double x) { return format("%g", x); }
+
+const char* eos_name(deck::EosKind k) {
+  switch (k) {
+    case deck::EosKind::Linear: return "linear";
+    case deck::EosKind::IdealGas: return "ideal_gas";
+    case deck::EosKind::MieGruneisen: return "mie_gruneisen";
+    case deck::EosKind::Jwl: return "jwl";
+  }
+  return "?";
+}
+
+const char* strength_name(deck::StrengthKind k) {
+  switch (k) {
+    case deck::StrengthKind::None: return "none (fluid)";
+    case deck::StrengthKind::Elastic: return "elastic";
+    case deck::StrengthKind::LinearHardening: return "linear_hardening";
+    case deck::StrengthKind::JohnsonCook: return "johnson_cook";
+    case deck::StrengthKind::CowperSymonds: return "cowper_symonds";
+    case deck::StrengthKind::RusinekKlepaczko: return "rusinek_klepaczko";
+  }
+  return "?";
+}
+
+const char* damage_name(deck::DamageKind k) {
+  switch (k) {
+    case deck::DamageKind::None: return "none";
+    case deck::DamageKind::JohnsonCook: return "johnson_cook";
+    case deck::DamageKind::Lemaitre: return "lemaitre";
+    case deck::DamageKind::Rittel: return "rittel";
+    case deck::DamageKind::CockcroftLatham: return "cockcroft_latham";
+    case deck::DamageKind::HosfordCoulomb: return "hosford_coulomb";
+  }
+  return "?";
+}
+
+const char* element_name(deck::ElementKind k) {
+  switch (k) {
+    case deck::ElementKind::OnePoint: return "one_point";
+    case deck::ElementKind::BBar: return "bbar";
+    case deck::ElementKind::AssumedStrain: return "assumed_strain";
+  }
+  return "?";
+}
+
+// The material's constants an analyst checks first (LS-DYNA's d3hsp material block): density, wave
+// speeds at the reference state, the models, and the initial yield stress.
+std::string describe_material(const deck::Material& m) {
+  const material::MaterialModel model = material::MaterialModel::from_deck(m);
+  const double c_long = material::longitudinal_sound_speed(model, m.density, 0.0);
+  const double c_shear = m.shear_modulus > 0.0 ? std::sqrt(m.shear_modulus / m.density) : 0.0;
+  const double yield = m.strength.kind == deck::StrengthKind::JohnsonCook || m.strength.kind == deck::StrengthKind::CowperSymonds
+                           ? m.strength.A
+                           : m.strength.yield_stress;
+  std::string text = format("  material %-14s rho0 %g kg/m^3, G %.4g GPa, c_L %.0f m/s, c_S %.0f m/s, eos %s",
+                            m.name.c_str(), m.density, m.shear_modulus / 1e9, c_long, c_shear, eos_name(m.eos.kind));
+  text += std::string(", strength ") + strength_name(m.strength.kind);
+  if (yield > 0.0) text += format(" (yield %.4g MPa)", yield / 1e6);
+  text += std::string(", damage ") + damage_name(m.damage.kind);
+  if (m.explosive.present) text += format(", explosive D %.0f m/s, p_CJ %.4g GPa", m.explosive.detonation_velocity, m.explosive.cj_pressure / 1e9);
+  return text;
+}
+
+// The limits of the first pass and what they mean for the run's length. The steps a run takes are
+// those of its state: an impact shrinks them as it compresses and distorts elements and particles.
+void describe_time_step(const deck::Model& model, const Simulation& sim, bool elements, bool particles) {
+  const StepLimits& limit = sim.step_limits();
+  std::string limits;
+  const auto add = [&](const char* what, double dt) {
+    if (dt < HUGE_VAL) limits += (limits.empty() ? "" : ", ") + format("%s %.3e s", what, dt);
+  };
+  if (particles) add(format("particles (cfl %.2f)", model.effective_cfl()).c_str(), limit.particles);
+  if (elements) add(format("elements (cfl %.2f)", model.fem_cfl()).c_str(), limit.elements);
+  add("contact springs", limit.coupling);
+  const double controlling = std::min({limit.particles, limit.elements, limit.coupling});
+  const char* controller = controlling == limit.coupling    ? "contact springs"
+                           : controlling == limit.particles ? "particles"
+                                                            : "elements";
+  log_info("time step limits at t = 0: " + limits + "; the " + controller + " control");
+  log_info(format("first step %.3e s; at the t = 0 limit %.3e s, about %.0f steps to end_time %.3e s "
+                  "(an impact takes more: its compression shrinks the step, 2-4x in decks/sphere_plate_*)",
+                  sim.clock().dt, controlling, std::ceil(model.run.end_time / controlling), model.run.end_time));
+}
 
 }  // namespace
 
@@ -84,22 +168,26 @@ void print_model_summary(const deck::Model& model, const Simulation& sim) {
     for (std::size_t e = 0; e < fem->elements().n_owned; ++e) local[6 * element_body[e]] += 1.0;
   }
   MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_DOUBLE, MPI_SUM, sim.comm());
-  const double dt = sim.estimate_time_step(true);
 
   log_info("deck: " + model.deck_path + (model.title.empty() ? "" : "  (" + model.title + ")"));
   log_info(format("materials: %zu, bodies: %zu, walls: %zu, boundary conditions: %zu, initial conditions: %zu",
                   model.materials.size(), bodies, model.walls.size(), model.boundaries.size(), model.initials.size()));
+  for (const deck::Material& m : model.materials) log_info(describe_material(m));
   double total[6] = {0, 0, 0, 0, 0, 0}, elements = 0;
   for (std::size_t b = 0; b < bodies; ++b) {
     const deck::Body& body_deck = model.bodies[b];
     const double* g = &global[6 * b];
     const double expected = model.materials[body_deck.material].density * geometry::shape_volume(body_deck.shape);
     const bool fe = body_deck.method == deck::Method::Fem;
-    log_info(format("  body %-12s %s/%s  material %-14s %-9s %9.0f  mass %.6e kg (shape %+.2f%%)  "
+    const deck::FemSettings fem = model.fem_of(body_deck);
+    const std::string formulation =
+        fe ? std::string(element_name(fem.element)) + ", hourglass " +
+                 (fem.hourglass == deck::HourglassKind::Viscous ? "viscous " : "stiffness ") + number(fem.hourglass_coefficient)
+           : std::string(distribution_name(body_deck.distribution));
+    log_info(format("  body %-12s %s (%s), spacing %g m, material %s: %.0f %s, mass %.6e kg (shape %+.2f%%), "
                     "momentum [%.4e %.4e %.4e] kg m/s",
-                    body_deck.name.c_str(), method_name(body_deck.method),
-                    fe ? "hex8" : distribution_name(body_deck.distribution),
-                    model.materials[body_deck.material].name.c_str(), fe ? "elements" : "particles", g[0], g[1],
+                    body_deck.name.c_str(), method_name(body_deck.method), formulation.c_str(), body_deck.spacing,
+                    model.materials[body_deck.material].name.c_str(), g[0], fe ? "elements" : "particles", g[1],
                     expected > 0 ? 100.0 * (g[1] / expected - 1.0) : 0.0, g[2], g[3], g[4]));
     for (int k = 0; k < 6; ++k) total[k] += g[k];
     if (fe) {
@@ -110,13 +198,17 @@ void print_model_summary(const deck::Model& model, const Simulation& sim) {
   log_info(format("total: %.0f particles, %.0f elements, mass %.6e kg, momentum [%.4e %.4e %.4e] kg m/s, "
                   "kinetic energy %.6e J",
                   total[0], elements, total[1], total[2], total[3], total[4], total[5]));
-  log_info(format("estimated time step %.3e s (cfl %.2f SPH, %.2f FE): about %.0f steps to end_time %.3e s", dt,
-                  model.effective_cfl(), model.fem_cfl(), std::ceil(model.run.end_time / dt), model.run.end_time));
+  describe_time_step(model, sim, elements > 0.0, total[0] > 0.0);
   for (const deck::HybridPlate& hybrid : model.hybrids)
     log_info(format("  hybrid plate %s: SPH core %s (radius %g m through the plate) tied to FE ring %s (plate_with_hole)",
                     hybrid.name.c_str(), model.bodies[hybrid.core].name.c_str(),
                     model.bodies[hybrid.core].shape.radius, model.bodies[hybrid.ring].name.c_str()));
   for (const deck::ContactPair& pair : model.contacts) log_info("  " + describe_contact(model, pair));
+  if (const TieCoupling* ties = sim.ties(); ties && !sim.tied_counts().empty())
+    for (std::size_t k = 0; k < ties->pairs().size(); ++k)
+      log_info("  ties " + model.bodies[ties->pairs()[k].first].name + " -> " +
+               model.bodies[ties->pairs()[k].second].name + ": " + std::to_string(sim.tied_counts()[k]) +
+               " particles tied to its faces with their offsets");
   log_info("output folder: " + model.output.dir);
 }
 

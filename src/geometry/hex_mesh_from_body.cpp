@@ -19,7 +19,12 @@ HexMesh mesh_of_shape(const deck::Body& body) {
     case deck::ShapeKind::Revolved: return mesh_revolved(shape, body.spacing);
     case deck::ShapeKind::PlateWithHole: return mesh_plate_with_hole(shape, body.spacing);
     case deck::ShapeKind::PerforatedPlate: return mesh_perforated_plate(shape, body.spacing);
-    case deck::ShapeKind::MeshFile: return read_mesh_file(shape.mesh_file, shape.mesh_format);
+    case deck::ShapeKind::MeshFile: {
+      HexMesh mesh = read_mesh_file(shape.mesh_file, shape.mesh_format);
+      for (Vec3& x : mesh.node)
+        for (double& c : x) c *= shape.mesh_scale;
+      return mesh;
+    }
   }
   return {};
 }

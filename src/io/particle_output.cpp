@@ -92,13 +92,9 @@ XdmfGrid write_particles(H5File& file, const sph::ParticleSet& p, std::span<cons
   if (wants(extra_fields, "internal_energy"))
     write_column<double>(file, "internal_energy", p.f64(col.internal_energy), n, 1);
   if (wants(extra_fields, "stress")) {
-    // Cauchy stress sigma = s - p I in the component order ParaView gives a Tensor6:
-    // xx, yy, zz, xy, yz, xz (the state keeps Voigt order xx, yy, zz, yz, xz, xy).
-    constexpr int from_voigt[6] = {0, 1, 2, 5, 3, 4};
     const auto pressure = p.f64(col.pressure);
     std::vector<double> stress(6 * n);
-    for (std::size_t i = 0; i < n; ++i)
-      for (int k = 0; k < 6; ++k) stress[6 * i + k] = s[6 * i + from_voigt[k]] - (k < 3 ? pressure[i] : 0.0);
+    for (std::size_t i = 0; i < n; ++i) cauchy_tensor6(&s[6 * i], pressure[i], &stress[6 * i]);
     write_column<double>(file, "stress", std::span<const double>(stress), n, 6);
   }
   if (wants(extra_fields, "initial_position"))

@@ -1,6 +1,8 @@
 #!/bin/bash
 # A numerical blow-up stops every rank cleanly (exit code 3) with a message and an emergency
 # checkpoint, and a time step below [run] dt_min does the same; on 1 and on 2 ranks, never hanging.
+# The failing state can be looked at: a field output of it is written too, the last step of
+# output.xdmf, at the emergency checkpoint's step.
 # Usage (ctest): numerical_failure.sh HVI SOURCE_DIR WORK_DIR MPIEXEC
 set -u
 HVI=$1; WORK=$3; MPIEXEC=$4
@@ -54,6 +56,18 @@ for ranks in 1 2; do
     grep -q "error: " "$deck.np$ranks.log" || fail "$deck on $ranks ranks: no error message"
     ls "$out"/checkpoint_*.h5 > /dev/null 2>&1 || fail "$deck on $ranks ranks: no emergency checkpoint"
     ls "$out"/*.tmp > /dev/null 2>&1 && fail "$deck on $ranks ranks: a half-written file was left behind"
+    /usr/bin/python3 - "$out" <<'PY' || fail "$deck on $ranks ranks: no field output of the failing state"
+import glob, sys, h5py
+out = sys.argv[1]
+checkpoint = sorted(glob.glob(out + "/checkpoint_*.h5"))[-1]
+last = sorted(glob.glob(out + "/output_*.h5"))[-1]
+with h5py.File(checkpoint) as c, h5py.File(last) as f:
+    step = int(c.attrs["step"])
+    assert int(f.attrs["step"]) == step, (int(f.attrs["step"]), step)
+    assert f["particles/position"].shape[0] > 0
+xdmf = open(out + "/output.xdmf").read()
+assert last.split("/")[-1] in xdmf, "the failing state's output is not in output.xdmf"
+PY
   done
   # The unstable run is caught by whichever guard trips first: a non-finite state, the collapse
   # of the time step or the energy error.

@@ -8,7 +8,8 @@
 #     the relative energy error of history.csv below 2 %; the hourglass energy is printed as a share of the
 #     internal energy and must stay below 5 % (3.4 % measured with the deck's stiffness control; the
 #     viscous form takes 18 % of this one-element start, see docs/deck.md);
-#   - /mesh of every output_*.h5 as docs/output.md lists it (names, dtypes, shapes), node and element ids
+#   - /mesh of every output_*.h5 as docs/output.md lists it (names, dtypes, shapes; the stress tensor's
+#     trace is -3 p and its von Mises the element's, the displacement 0 at step 0), node and element ids
 #     exactly 0..M-1 and 0..E-1, connectivity rows inside the file's node rows, both ranks own
 #     elements; output.xdmf has a Hexahedron grid per step whose DataItems name existing datasets
 #     with the declared dimensions;
@@ -80,7 +81,8 @@ def check(ok, message):
 
 MESH = {  # docs/output.md /mesh datasets: dtype, components (0: rank-1)
     "node_id": ("uint64", 0), "node_position": ("float64", 3), "node_velocity": ("float64", 3),
-    "node_mass": ("float64", 0), "element_id": ("uint64", 0), "connectivity": ("int64", 8),
+    "node_mass": ("float64", 0), "node_displacement": ("float64", 3), "element_stress": ("float64", 6),
+    "element_id": ("uint64", 0), "connectivity": ("int64", 8),
     "element_mass": ("float64", 0), "element_density": ("float64", 0), "element_pressure": ("float64", 0),
     "element_von_mises": ("float64", 0), "element_plastic_strain": ("float64", 0),
     "element_damage": ("float64", 0), "element_temperature": ("float64", 0),
@@ -111,6 +113,18 @@ def check_mesh_file(path):
         check(c.min() >= 0 and c.max() < M, f"{path}: connectivity outside the node rows")
         check(set(np.unique(g["element_rank"][:])) == {0, 1}, f"{path}: not both ranks own elements")
         check(f.attrs["ranks"] == 2, f"{path}: ranks attribute {f.attrs['ranks']}")
+        # The stress tensor (xx yy zz xy yz xz) against the element's own pressure and von Mises.
+        sigma, p = g["element_stress"][:], g["element_pressure"][:]
+        scale = max(1.0, np.abs(p).max())
+        check(np.allclose(-sigma[:, :3].mean(axis=1), p, rtol=0, atol=1e-12 * scale), f"{path}: stress trace is not -3 p")
+        dev = sigma.copy()
+        dev[:, :3] += p[:, None]
+        vm = np.sqrt(1.5 * ((dev[:, :3] ** 2).sum(axis=1) + 2 * (dev[:, 3:] ** 2).sum(axis=1)))
+        check(np.allclose(vm, g["element_von_mises"][:], rtol=1e-9, atol=1e-12 * scale),
+              f"{path}: von Mises of the stress tensor differs from element_von_mises")
+        # The displacement is x - x0: zero in the first output.
+        if f.attrs["step"] == 0:
+            check(np.all(g["node_displacement"][:] == 0), f"{path}: nonzero displacement at step 0")
 
 def check_xdmf(folder, grids_per_step):
     tree = ET.parse(os.path.join(folder, "output.xdmf"))

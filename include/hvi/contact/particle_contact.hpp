@@ -35,6 +35,7 @@ struct ParticleContactInput {
   std::span<const double> mass;
   std::span<const double> spacing;             // initial particle spacing s
   std::span<const double> smoothing_length;
+  std::span<const double> density;             // current rho (the overlap check's volumes m / rho)
   std::span<const std::int32_t> body;
   std::span<const std::int32_t> material;
   std::span<const std::uint8_t> failed;        // a failed particle takes part in no contact
@@ -60,6 +61,22 @@ struct ParticleContactResult {
 
 // Adds the contact forces to `force` ([3 n_total]; rows >= n_owned are scratch).
 ParticleContactResult calc_particle_contact_forces(const ParticleContactInput& in, std::span<double> force);
+
+// At t = 0, per entry of `pairs`: the owned particles inside the other body, and an estimate of the
+// deepest overlap of the two bodies' surfaces (m). Inside means the other body's colour, its kernel
+// sum of volume C(x_a) = sum_b V_b W(x_a - x_b, h_b) (cubic spline, whatever the deck's kernel), is
+// above kInsideColour: it is 1/2 on a lattice's surface (half a spacing outside its last layer) and
+// 0.23 where the particle of a body placed touching it sits, on any lattice offset. The depth is
+// that of the particle's centre, (C - 1/2) / kColourSlope other spacings (C rises 0.54 per spacing
+// across the surface), plus its own half spacing; C saturates about a spacing inside, so deeper
+// overlaps read as about a spacing (driver/setup_checks.hpp).
+struct ParticleOverlap {
+  std::int64_t count = 0;
+  double depth = 0.0;
+};
+inline constexpr double kInsideColour = 0.5;
+inline constexpr double kColourSlope = 0.54;
+std::vector<ParticleOverlap> find_particle_overlaps(const ParticleContactInput& in);
 
 // At t = 0: cap[a] = half the distance from owned row a to its nearest listed partner in a penalty
 // pair (HUGE_VAL without one). The caller delivers the owned values to the ghosts.

@@ -218,6 +218,7 @@ struct Shape {
   double pitch = 0.0;
   // mesh_file: a hexahedral mesh made elsewhere (path resolved against the deck's folder).
   std::string mesh_file;
+  double mesh_scale = 1.0;               // mesh_file: the file's coordinates times this are metres
   MeshFormat mesh_format = MeshFormat::Gmsh;
   SourceLocation where;
 };
@@ -257,6 +258,8 @@ struct Wall {
   Vec3 normal{0, 0, 1};                  // unit, points into the allowed half-space
   double friction = 0.0;                 // Coulomb coefficient
   double penalty = 1.0;                  // penalty stiffness scale (1: wave-speed stiffness of a particle)
+  // Items behind the wall at t = 0 are an error (driver/setup_checks.hpp) unless the deck says so.
+  bool allow_initial_penetration = false;
   SourceLocation where;
 };
 
@@ -291,6 +294,9 @@ struct ContactPair {
   DistanceBasis distance_basis = DistanceBasis::Spacing;
   // Tied: a particle within this distance of the FE surface is tied (none: its own spacing).
   std::optional<double> tie_tolerance;
+  // Penalty pairs: the bodies overlapping at t = 0 is an error (driver/setup_checks.hpp) unless
+  // the deck says it is intended.
+  bool allow_initial_penetration = false;
   SourceLocation where;                  // of the [[contact]] entry; empty for a default pair
 
   bool segment_penalty() const { return kind == ContactKind::Penalty && !particles_only; }

@@ -33,6 +33,20 @@ inline std::int64_t slave_key(const contact::Slave& slave) {
   return slave.node_id >= 0 ? 2 * slave.node_id : 2 * slave.id + 1;
 }
 
+// Slaves found behind a pair's faces by a compute(): how many went deeper than overlap_threshold,
+// and the deepest geometric penetration -gap (m). At t = 0 this is the initial penetration of the
+// bodies (driver/setup_checks.hpp).
+struct PairPenetration {
+  std::int64_t count = 0;
+  double depth = 0.0;
+};
+// An FE node deeper than a hundredth of the face's element depth (round-off and faceting stay far
+// below); a particle whose half-spacing sphere reaches deeper than half its radius (a particle
+// sits half a spacing inside its body's surface, so the bodies then overlap by a quarter spacing).
+inline double overlap_threshold(const contact::Slave& slave, const contact::Segment& segment) {
+  return slave.radius > 0.0 ? 0.5 * slave.radius : 0.01 * segment.depth;
+}
+
 class SegmentContact {
  public:
   SegmentContact(const deck::Model& model, MPI_Comm comm);
@@ -56,6 +70,8 @@ class SegmentContact {
   // rank's last compute(); sum over ranks for the total.
   const std::vector<deck::ContactPair>& pairs() const { return pairs_; }
   const std::vector<std::array<double, 3>>& pair_force() const { return pair_force_; }
+  // Per pair, this rank's slaves behind its faces at the last compute(); reduce over ranks.
+  const std::vector<PairPenetration>& pair_penetration() const { return pair_penetration_; }
 
  private:
   int pair_of(int a, int b) const { return pair_index_[a * bodies_ + b]; }
@@ -68,6 +84,7 @@ class SegmentContact {
   double dt_c_ = 0.0;
   double dt_ = 0.0;  // the step that ended at t^n (the slaves' sliding for the friction)
   std::vector<std::array<double, 3>> pair_force_;
+  std::vector<PairPenetration> pair_penetration_;
 };
 
 }  // namespace hvi::driver

@@ -148,6 +148,15 @@ class Simulation {
   // kick). Collective.
   std::int64_t ties_released() const;
 
+  // The penalty pairs' overlap at t = 0 (contact_pairs() order), as the first compute_forces() of a
+  // new run found it: per pair, the slaves behind the other body's faces or the particles within
+  // half a spacing of the other body's, and the deepest (setup_checks.hpp). Empty before that pass
+  // and after a restart. Collective.
+  std::vector<PairPenetration> initial_penetrations() const;
+
+  // What limited the last decided step, each the smallest over all ranks (time_step.hpp).
+  const StepLimits& step_limits() const { return step_limits_; }
+
   // Estimated stable time step of the current state (no relative motion), over all ranks: the
   // bound on the first step of a run (FE: a tenth of the rest-state limit), or with at_rest the step
   // the elements' limit allows at rest (hvi check). Not the decision (time_step.hpp).
@@ -211,6 +220,7 @@ class Simulation {
   std::int64_t rebuilds_ = 0;
 
   Clock clock_;
+  StepLimits step_limits_;
   EnergyLedger ledger_;
   Totals totals_;
   double energy_floor_ = 0.0;     // kEnergyFloorFraction x sum m c0^2 over the model
@@ -226,6 +236,11 @@ class Simulation {
   std::vector<deck::ContactPair> particle_pairs_;
   bool drops_pairs_ = false;  // some pair of SPH bodies is "none"
   bool contact_caps_known_ = false;  // pair_contact_cap has been set (t = 0, or a checkpoint)
+  // What the first coupling phase of a new run found (initial_penetrations()), on this rank.
+  bool initial_contacts_recorded_ = false;
+  bool restored_ = false;  // continued from a checkpoint
+  std::vector<contact::ParticleOverlap> initial_particle_overlap_;  // particle_pairs_ order
+  std::vector<PairPenetration> initial_segment_penetration_;        // contact_->pairs() order
   contact::ParticleContactResult particle_contact_;
   std::unique_ptr<TieCoupling> ties_;  // null without a tied pair
   std::vector<std::int64_t> tied_counts_;

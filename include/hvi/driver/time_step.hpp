@@ -30,9 +30,10 @@ struct StepLimits {
 // The largest step the next decision may take after a step dt_prev (0: none yet, then `first`).
 inline double step_bound(double dt_prev, double first) { return dt_prev > 0.0 ? kMaxStepGrowth * dt_prev : first; }
 
-// dt^{n+1/2} from every rank's limits. Collective (one MPI_Allreduce). Throws NumericalError when the
-// smallest limit is not a positive finite number.
-double decide_time_step(const StepLimits& local, double bound, double time, double end_time, std::int64_t step,
+// dt^{n+1/2} from every rank's limits; `limits` goes in as this rank's and comes out as the smallest
+// over all ranks (what hvi check reports). Collective (one MPI_Allreduce). Throws NumericalError when
+// the smallest limit is not a positive finite number.
+double decide_time_step(StepLimits& limits, double bound, double time, double end_time, std::int64_t step,
                         MPI_Comm comm);
 
 // Monaghan's CFL condition with the viscosity included (thesis 3.2/3.3):

@@ -26,6 +26,11 @@ double shape_volume(const deck::Shape& shape);
 
 // Is point p inside the closed shape? Used for [[boundary]] / [[initial]] regions and lattice cuts.
 bool shape_contains(const deck::Shape& shape, const Vec3& p);
+
+// A [[boundary]] or [[initial]] region holds x (no region: the whole body).
+inline bool in_region(const std::optional<deck::Shape>& region, const double* x) {
+  return !region || shape_contains(*region, {x[0], x[1], x[2]});
+}
 // A perforated plate's test in its own frame (axis_frame.hpp): inside the plate, outside every hole.
 bool perforated_plate_contains_local(const deck::Shape& plate, const Vec3& local);
 

@@ -48,4 +48,11 @@ struct XdmfStep {
 // std::runtime_error when the file cannot be written.
 void write_xdmf(const std::string& path, const std::vector<XdmfStep>& steps);
 
+// The Cauchy stress sigma = s - p I of a deviator in the state's Voigt order (xx, yy, zz, yz, xz, xy)
+// in the component order ParaView reads a Tensor6 in: xx, yy, zz, xy, yz, xz.
+inline void cauchy_tensor6(const double* deviator, double pressure, double* out) {
+  constexpr int from_voigt[6] = {0, 1, 2, 5, 3, 4};
+  for (int k = 0; k < 6; ++k) out[k] = deviator[from_voigt[k]] - (k < 3 ? pressure : 0.0);
+}
+
 }  // namespace hvi::io
