@@ -105,7 +105,8 @@ void describe_time_step(const deck::Model& model, const Simulation& sim, bool el
                                                             : "elements";
   log_info("time step limits at t = 0: " + limits + "; the " + controller + " control");
   log_info(format("first step %.3e s; at the t = 0 limit %.3e s, about %.0f steps to end_time %.3e s "
-                  "(an impact takes more: its compression shrinks the step, 2-4x in decks/sphere_plate_*)",
+                  "(the step follows the state: SPH runs in decks/ took 1.0-1.1 times this, FE impacts 1.5-3.7, "
+                  "a blast 0.26; docs/deck.md)",
                   sim.clock().dt, controlling, std::ceil(model.run.end_time / controlling), model.run.end_time));
 }
 
