@@ -151,19 +151,22 @@ for ranks in 1 2; do
     fail "allowed: hvi check on $ranks ranks does not list the allowed overlap"
 done
 
-# Unit mistakes are warnings (a run can be right with them), on 1 rank: the material's density and
-# modulus; the mesh's size, and with scale = 1e-3 none and the block's mass 7850 x 2e-9 kg.
-expect_ok units_material 1
-grep -q "warning: material 'steel': density 7.85e-06 kg/m^3 is not a solid's" units_material.check.np1.log ||
-  fail "units_material: no density warning"
-grep -q "warning: material 'steel': shear modulus 80.7692 Pa is not a solid's" units_material.check.np1.log ||
-  fail "units_material: no shear modulus warning"
-expect_ok mesh_in_mm 1
-grep -q "warning: body 'block': its mesh file spans 2 m; if its coordinates are millimetres, give the shape scale = 1e-3" \
-  mesh_in_mm.check.np1.log || fail "mesh_in_mm: no size warning"
-expect_ok mesh_scaled 1
-grep -q "warning" mesh_scaled.check.np1.log && fail "mesh_scaled: a warning for a mesh in metres"
-grep -q "mass 1.570000e-05 kg" mesh_scaled.check.np1.log || fail "mesh_scaled: the block's mass is not 1.57e-5 kg"
+# Unit mistakes are warnings (a run can be right with them), on 1 and 2 ranks: the material's density
+# and modulus; the mesh's size, and with scale = 1e-3 none and the block's mass 7850 x 2e-9 kg.
+for ranks in 1 2; do
+  log=units_material.check.np$ranks.log
+  expect_ok units_material "$ranks"
+  grep -q "warning: material 'steel': density 7.85e-06 kg/m^3 is not a solid's" "$log" ||
+    fail "units_material on $ranks ranks: no density warning"
+  grep -q "warning: material 'steel': shear modulus 80.7692 Pa is not a solid's" "$log" ||
+    fail "units_material on $ranks ranks: no shear modulus warning"
+  expect_ok mesh_in_mm "$ranks"
+  grep -q "warning: body 'block': its mesh file spans 2 m; if its coordinates are millimetres, give the shape scale = 1e-3" \
+    "mesh_in_mm.check.np$ranks.log" || fail "mesh_in_mm on $ranks ranks: no size warning"
+  expect_ok mesh_scaled "$ranks"
+  grep -q "warning" "mesh_scaled.check.np$ranks.log" && fail "mesh_scaled on $ranks ranks: a warning for a mesh in metres"
+  grep -q "mass 1.570000e-05 kg" "mesh_scaled.check.np$ranks.log" || fail "mesh_scaled on $ranks ranks: the block's mass is not 1.57e-5 kg"
+done
 
 # The depths hvi reports for the spheres 1.5 mm into the plates. FE: the contact looks one element
 # (1 mm) behind a face, so the deepest node it sees is just under 1 mm deep. SPH on FE: the deepest
