@@ -1,5 +1,5 @@
 // hvi: the command line (docs/design.md "Command line"). Exit codes: 0 ok, 1 other failure, 2 bad input,
-// 3 numerical failure. Every rank takes the same decision, so no rank is left waiting.
+// 3 numerical failure, 4 stopped by a signal after a checkpoint. Every rank takes the same decision, so no rank is left waiting.
 #include <mpi.h>
 #include <petscsys.h>
 
@@ -32,7 +32,8 @@ constexpr const char* kUsage = R"(usage:
       step; strain is the logarithmic strain, or the shear strain gamma for --path shear)
   hvi --version | --help
 Run in parallel with: mpirun -n N hvi run DECK.toml
-Exit codes: 0 ok, 1 other failure, 2 bad input (deck, file, option), 3 numerical failure.)";
+Exit codes: 0 ok, 1 other failure, 2 bad input (deck, file, option), 3 numerical failure,
+4 stopped by SIGTERM/SIGINT after a checkpoint (resume with --restart).)";
 
 struct CommandLine {
   std::string command;
@@ -153,7 +154,7 @@ int execute(const CommandLine& cl, MPI_Comm comm) {
   else if (cl.command == "check")
     hvi::driver::check(cl.run, comm);
   else
-    hvi::driver::run(cl.run, comm);
+    return hvi::driver::run(cl.run, comm);
   return hvi::kExitOk;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -32,6 +33,34 @@ namespace hvi::driver {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The stop a signal asks for (its number; 0: none). The handler only records it: the time loop
+// agrees on it over all ranks at the start of a step, where a checkpoint can be written.
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void request_stop(int signal) { stop_signal = signal; }
+
+// SIGTERM and SIGINT ask for a stop while a run lives; the previous handlers come back after it.
+class StopOnSignals {
+ public:
+  StopOnSignals() : term_(std::signal(SIGTERM, request_stop)), interrupt_(std::signal(SIGINT, request_stop)) {}
+  ~StopOnSignals() {
+    std::signal(SIGTERM, term_);
+    std::signal(SIGINT, interrupt_);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+ private:
+  void (*term_)(int);
+  void (*interrupt_)(int);
+};
+
+// The signal some rank received (the largest number), the same on every rank. Collective.
+int agreed_stop_signal(MPI_Comm comm) {
+  int local = stop_signal, global = 0;
+  MPI_Allreduce(&local, &global, 1, MPI_INT, MPI_MAX, comm);
+  return global;
+}
 
 deck::FileReader collective_reader(MPI_Comm comm) {
   return [comm](const std::string& path) { return parallel::read_file_on_root(path, comm); };
@@ -352,7 +381,8 @@ void check(const RunOptions& options, MPI_Comm comm) {
   enforce_setup(model, report);
 }
 
-void run(const RunOptions& options, MPI_Comm comm) {
+int run(const RunOptions& options, MPI_Comm comm) {
+  const StopOnSignals stop_on_signals;
   const deck::Model model = load_model(options, comm);
   const ModelSize model_size = estimate_model_size(model);
   refuse_models_that_cannot_fit(model, model_size, comm);
@@ -424,6 +454,13 @@ void run(const RunOptions& options, MPI_Comm comm) {
     while (true) {
       const bool last = finished();
       const Clock& clock = sim.clock();
+      if (const int signal = agreed_stop_signal(comm); signal != 0 && !last) {
+        log_info(std::string("stopping on ") + (signal == SIGTERM ? "SIGTERM" : signal == SIGINT ? "SIGINT" : "a signal") +
+                 " at step " + std::to_string(clock.step) + ", t " + format_seconds(clock.time) +
+                 ": a checkpoint to resume from follows (hvi run DECK --restart CHECKPOINT)");
+        outputs.write_checkpoint(sim, digest);
+        return kExitStopped;
+      }
       if (clock.step > first_step && (last || schedule.checkpoint_due(clock.time, model.checkpoint)))
         outputs.write_checkpoint(sim, digest);
       if (!forces_ready) sim.compute_forces();  // decides dt^{n+1/2}
@@ -488,6 +525,7 @@ void run(const RunOptions& options, MPI_Comm comm) {
            std::to_string(sim.neighbour_rebuilds()) + " neighbour-list rebuilds, wall " +
            format_seconds(progress.elapsed()));
   for (const std::string& line : closing_report(model, sim.totals())) log_info(line);
+  return kExitOk;
 }
 
 }  // namespace hvi::driver

@@ -5,7 +5,8 @@
 
 namespace hvi {
 
-enum ExitCode : int { kExitOk = 0, kExitOther = 1, kExitBadInput = 2, kExitNumerical = 3 };
+// kExitStopped: SIGTERM or SIGINT stopped a run after it wrote a checkpoint to resume from.
+enum ExitCode : int { kExitOk = 0, kExitOther = 1, kExitBadInput = 2, kExitNumerical = 3, kExitStopped = 4 };
 
 // Where in an input file something was found. line/column are 1-based; 0 means unknown.
 struct SourceLocation {

@@ -23,9 +23,11 @@ struct RunOptions {
 // deck and only [run], [output] and [checkpoint] from the deck given now.
 deck::Model load_model(const RunOptions& options, MPI_Comm comm);
 
-// Runs to the end. Throws InputError for bad input, NumericalError after writing an emergency
+// Runs to the end: kExitOk. SIGTERM or SIGINT (what a batch system sends before the wall-clock
+// limit, or Ctrl-C) on any rank stops every rank at the start of the same step, after a checkpoint
+// of it: kExitStopped. Throws InputError for bad input, NumericalError after writing an emergency
 // checkpoint.
-void run(const RunOptions& options, MPI_Comm comm);
+int run(const RunOptions& options, MPI_Comm comm);
 
 // Prints the model summary of `hvi check` (rank 0) after validating the deck.
 void check(const RunOptions& options, MPI_Comm comm);
