@@ -36,6 +36,19 @@ shape = { kind = "box", min = [0, 0, 0], max = [8e-3, 8e-3, 8e-3] }
 velocity = [0, 0, 1]
 DECK
 
+# signal_ranks SIGNAL OUT: SIGNAL to the hvi processes running drift.toml into OUT (not to mpirun),
+# found in /proc (no procps on a minimal Debian).
+signal_ranks() {
+  local found=0 cmdline
+  for proc in /proc/[0-9]*; do
+    cmdline=$(tr '\0' ' ' <"$proc/cmdline" 2>/dev/null) || continue
+    if [[ $cmdline == "$HVI run drift.toml --out $2 "* ]]; then
+      kill "-$1" "${proc#/proc/}" && found=1
+    fi
+  done
+  ((found == 1))
+}
+
 # wait_for_rows FILE N: until FILE has N lines (at most 60 s).
 wait_for_rows() {
   for _ in $(seq 600); do
@@ -50,7 +63,7 @@ for ranks in 1 2; do
   "$MPIEXEC" --oversubscribe -n "$ranks" "$HVI" run drift.toml --out "$out" >"term.np$ranks.log" 2>&1 &
   job=$!
   wait_for_rows "$out/history.csv" 200 || fail "$ranks ranks: the run did not get going"
-  pkill -TERM -f "^$HVI run drift.toml --out $out" || fail "$ranks ranks: no hvi rank to signal"
+  signal_ranks TERM "$out" || fail "$ranks ranks: no hvi rank to signal"
   code=0
   wait "$job" || code=$?
   ((code == 4)) || fail "$ranks ranks: SIGTERM to the ranks: exit code $code, not 4"
