@@ -8,6 +8,7 @@
 #include <string>
 
 #include "hvi/core/error.hpp"
+#include "hvi/core/format.hpp"
 #include "hvi/geometry/particles_from_shape.hpp"
 
 namespace hvi::driver {
@@ -45,23 +46,9 @@ double available_memory() {
   return 0.0;
 }
 
-std::string gigabytes(double bytes) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g GB", bytes / 1e9);
-  return text;
-}
+std::string gigabytes(double bytes) { return format("%.3g GB", bytes / 1e9); }
 
-std::string count(double n) {
-  char text[32];
-  std::snprintf(text, sizeof text, n < 1e6 ? "%.0f" : "%.3g", n);
-  return text;
-}
-
-std::string spacing_text(double metres) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g m", metres);
-  return text;
-}
+std::string count(double n) { return format(n < 1e6 ? "%.0f" : "%.3g", n); }
 
 }  // namespace
 
@@ -113,7 +100,7 @@ void refuse_models_that_cannot_fit(const deck::Model& model, const ModelSize& si
       largest_items = body_items(body);
       largest = "[[body]] '" + body.name + "' (" + body.where.file + ":" + std::to_string(body.where.line) +
                 "): " + count(largest_items) + (body.method == deck::Method::Sph ? " particles" : " elements") +
-                " at spacing " + spacing_text(body.spacing);
+                " at spacing " + format("%g m", body.spacing);
     }
   throw InputError("the model will not fit: about " + count(size.particles) + " particles and " +
                    count(size.elements) + " elements need about " + gigabytes(size.bytes) + " (" +

@@ -6,18 +6,13 @@
 #include <functional>
 
 #include "hvi/core/error.hpp"
+#include "hvi/core/format.hpp"
 #include "hvi/fem/element_setup.hpp"
 #include "hvi/geometry/particles_from_shape.hpp"
 
 namespace hvi::driver {
 
 namespace {
-
-std::string format(const char* pattern, auto... values) {
-  char line[512];
-  std::snprintf(line, sizeof line, pattern, values...);
-  return line;
-}
 
 std::string where(const SourceLocation& at) {
   return at.line > 0 ? at.file + ":" + std::to_string(at.line) + ": " : std::string();

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hvi/core/format.hpp"
 #include "hvi/core/log.hpp"
 #include "hvi/geometry/particles_from_shape.hpp"
 #include "hvi/material/material_point.hpp"
@@ -13,12 +14,6 @@
 namespace hvi::driver {
 
 namespace {
-
-std::string format(const char* pattern, auto... values) {
-  char line[512];
-  std::snprintf(line, sizeof line, pattern, values...);
-  return line;
-}
 
 const char* method_name(deck::Method m) { return m == deck::Method::Sph ? "sph" : "fem"; }
 const char* distribution_name(deck::Distribution d) {
