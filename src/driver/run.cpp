@@ -39,21 +39,13 @@ namespace fs = std::filesystem;
 volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void request_stop(int signal) { stop_signal = signal; }
 
-// SIGTERM and SIGINT ask for a stop while a run lives; the previous handlers come back after it.
-class StopOnSignals {
- public:
-  StopOnSignals() : term_(std::signal(SIGTERM, request_stop)), interrupt_(std::signal(SIGINT, request_stop)) {}
-  ~StopOnSignals() {
-    std::signal(SIGTERM, term_);
-    std::signal(SIGINT, interrupt_);
-  }
-  StopOnSignals(const StopOnSignals&) = delete;
-  StopOnSignals& operator=(const StopOnSignals&) = delete;
-
- private:
-  void (*term_)(int);
-  void (*interrupt_)(int);
-};
+// From the start of a run, SIGTERM and SIGINT ask for a stop, until the process exits: a rank that
+// has finished must not die of the SIGTERM mpirun sends the others once the first rank has exited
+// with a non-zero code (mpirun would then report 143 instead of the ranks' 4).
+void stop_on_signals() {
+  std::signal(SIGTERM, request_stop);
+  std::signal(SIGINT, request_stop);
+}
 
 // The signal some rank received (the largest number), the same on every rank. Collective.
 int agreed_stop_signal(MPI_Comm comm) {
@@ -382,7 +374,7 @@ void check(const RunOptions& options, MPI_Comm comm) {
 }
 
 int run(const RunOptions& options, MPI_Comm comm) {
-  const StopOnSignals stop_on_signals;
+  stop_on_signals();
   const deck::Model model = load_model(options, comm);
   const ModelSize model_size = estimate_model_size(model);
   refuse_models_that_cannot_fit(model, model_size, comm);
