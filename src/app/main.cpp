@@ -4,6 +4,7 @@
 #include <petscsys.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -208,6 +209,11 @@ int main(int argc, char** argv) {
   report_unused_petsc_options();
   hvi::Log::instance().close_file();
   PetscFinalize();
+  // The outcome is decided. PetscFinalize restored the default SIGTERM action, and mpirun sends
+  // SIGTERM to the ranks still finishing once one has exited with a non-zero code: it would kill
+  // them and report 143 instead of the code every rank agreed on.
+  std::signal(SIGTERM, SIG_IGN);
+  std::signal(SIGINT, SIG_IGN);
   MPI_Finalize();
   return code;
 }
