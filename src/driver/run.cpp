@@ -209,17 +209,15 @@ class Outputs {
       // The emergency output has the state's v^{n-1/2}: the failure may have come before the
       // step's kick gave v^n.
       const sph::ParticleSet& p = sim.particles();
-      const bool synchronised = !emergency;
       io::write_particles(file, p,
-                          synchronised ? std::span<const double>(sim.velocity_at_step())
-                                       : p.f64(p.col.velocity).first(3 * p.n_owned),
+                          emergency ? p.f64(p.col.velocity).first(3 * p.n_owned)
+                                    : std::span<const double>(sim.velocity_at_step()),
                           extras_, rank_, fragment);
       if (const FemDomain* fem = sim.fem()) {
         const fem::NodeSet& nodes = fem->nodes();
-        const bool nodes_synchronised = !emergency;
         io::write_mesh(file, {&nodes, &fem->elements(),
-                              nodes_synchronised ? std::span<const double>(fem->velocity_at_step())
-                                                 : nodes.f64(nodes.col.velocity).first(3 * nodes.n_owned),
+                              emergency ? nodes.f64(nodes.col.velocity).first(3 * nodes.n_owned)
+                                        : std::span<const double>(fem->velocity_at_step()),
                               fem->node_file_rows(), rank_});
       }
       file.close();
