@@ -9,10 +9,13 @@ namespace hvi::contact {
 
 namespace {
 
-// r_a of the pair's contact distance.
-double contact_radius(const ParticleContactInput& in, const deck::ContactPair& pair, std::size_t a) {
+// r_a of the pair's contact distance, before and after the t = 0 cap.
+double uncapped_contact_radius(const ParticleContactInput& in, const deck::ContactPair& pair, std::size_t a) {
   const double size = pair.distance_basis == deck::DistanceBasis::Spacing ? in.spacing[a] : in.smoothing_length[a];
-  return std::min(0.5 * pair.contact_distance * size, in.cap[a]);
+  return 0.5 * pair.contact_distance * size;
+}
+double contact_radius(const ParticleContactInput& in, const deck::ContactPair& pair, std::size_t a) {
+  return std::min(uncapped_contact_radius(in, pair, a), in.cap[a]);
 }
 
 }  // namespace
@@ -40,6 +43,7 @@ std::vector<ParticleOverlap> find_particle_overlaps(const ParticleContactInput& 
   // Per owned particle and pair: the other body's colour sum_b V_b W(x_a - x_b, h_b) and the same
   // weighted by s_b (for the depth).
   std::vector<double> colour(in.n_owned * pairs, 0.0), weighted_spacing(in.n_owned * pairs, 0.0);
+  std::vector<std::uint8_t> close(in.n_owned * pairs, 0);  // within the uncapped contact distance
   const auto add = [&](std::size_t row, std::size_t other, int pair, double r) {
     if (row >= in.n_owned) return;
     const double w = in.mass[other] / in.density[other] * sph::kernel_value<sph::CubicSpline>(r, in.smoothing_length[other]);
@@ -59,12 +63,20 @@ std::vector<ParticleOverlap> find_particle_overlaps(const ParticleContactInput& 
       }
       add(a, b, pair, std::sqrt(d2));
       add(b, a, pair, std::sqrt(d2));
+      const double reach = uncapped_contact_radius(in, in.pairs[pair], a) + uncapped_contact_radius(in, in.pairs[pair], b);
+      if (d2 < reach * reach) {
+        close[a * pairs + pair] = 1;
+        if (b < in.n_owned) close[b * pairs + pair] = 1;
+      }
     }
   std::vector<ParticleOverlap> overlap(pairs);
   for (std::size_t a = 0; a < in.n_owned; ++a)
     for (std::size_t k = 0; k < pairs; ++k) {
       const double C = colour[a * pairs + k];
-      if (C <= kInsideColour) continue;
+      if (C <= kInsideColour) {
+        overlap[k].close += close[a * pairs + k];
+        continue;
+      }
       const double s_other = weighted_spacing[a * pairs + k] / C;
       overlap[k].count += 1;
       overlap[k].depth = std::max(overlap[k].depth, (std::min(C, 1.0) - kInsideColour) / kColourSlope * s_other +

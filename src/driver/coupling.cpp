@@ -45,15 +45,16 @@ std::vector<PairPenetration> Simulation::initial_penetrations() const {
   for (const deck::ContactPair& pair : contact_pairs()) {
     PairPenetration local;
     for (std::size_t k = 0; k < particle_pairs_.size() && k < initial_particle_overlap_.size(); ++k)
-      if (same(particle_pairs_[k], pair)) local = {initial_particle_overlap_[k].count, initial_particle_overlap_[k].depth};
+      if (same(particle_pairs_[k], pair))
+        local = {initial_particle_overlap_[k].count, initial_particle_overlap_[k].depth, initial_particle_overlap_[k].close};
     if (contact_)
       for (std::size_t k = 0; k < contact_->pairs().size() && k < initial_segment_penetration_.size(); ++k)
         if (same(contact_->pairs()[k], pair)) local = initial_segment_penetration_[k];
-    long long count = local.count, total = 0;
+    long long counts[2] = {local.count, local.close}, totals[2] = {0, 0};
     double depth = 0.0;
-    MPI_Allreduce(&count, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+    MPI_Allreduce(counts, totals, 2, MPI_LONG_LONG, MPI_SUM, comm_);
     MPI_Allreduce(&local.depth, &depth, 1, MPI_DOUBLE, MPI_MAX, comm_);
-    found.push_back({total, depth});
+    found.push_back({totals[0], depth, totals[1]});
   }
   return found;
 }

@@ -221,6 +221,14 @@ std::vector<std::string> describe_setup(const deck::Model& model, const SetupRep
                       plural(report.overlaps[k].count, "item", "items") + " inside the other body, the deepest " +
                       mm(report.overlaps[k].depth) +
                       (report.pairs[k].allow_initial_penetration ? " (allowed by the deck)" : ""));
+  for (std::size_t k = 0; k < report.overlaps.size(); ++k)
+    if (report.overlaps[k].close > 0)
+      lines.push_back(format("  close at t = 0: %s, %s within the contact distance (%g x %s) of the other body; "
+                             "each one's distance is capped at half its t = 0 gap, so they start without force",
+                             pair_text(model, report.pairs[k]).c_str(),
+                             plural(report.overlaps[k].close, "particle", "particles").c_str(),
+                             report.pairs[k].contact_distance,
+                             report.pairs[k].distance_basis == deck::DistanceBasis::Spacing ? "spacing" : "smoothing length"));
   return lines;
 }
 

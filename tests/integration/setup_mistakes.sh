@@ -9,7 +9,8 @@
 #   fe_overlap:   an FE sphere 1.5 mm into an FE plate (before: 40 elements eroded in 20 steps);
 #   sph_fe_overlap, sph_sph_overlap: an SPH sphere 1.5 mm into an FE / SPH plate (before: 2.4 MN at t = 0);
 #   sph_touching: the SPH sphere touching the SPH plate: fine (it starts without force, the
-#                 contact's cap: sph_sphere_collision.cpp);
+#                 contact's cap: sph_sphere_collision.cpp), and the particles within the contact
+#                 distance are listed;
 #   allowed:      fe_overlap with allow_initial_penetration = true in its [[contact]]: fine;
 #   radius_in_mm: the sphere's radius = 3 (mm meant): 1.1e11 particles, refused before anything is
 #                 allocated (before: std::bad_alloc, exit 1);
@@ -144,6 +145,11 @@ for ranks in 1 2; do
   expect_error sph_fe_overlap "$ranks" "bodies 'plate' and 'sphere' overlap at t = 0" "behind the other body's faces" "the deepest"
   expect_error sph_sph_overlap "$ranks" "bodies 'plate' and 'sphere' overlap at t = 0" "inside the other body" "the deepest"
   expect_ok sph_touching "$ranks"
+  # Listed, not refused: the sphere's bottom layer (z = 0.5 mm, x^2 + y^2 <= 3.75 mm^2: 12 particles)
+  # is 1 mm above the plate's top layer (z = -0.5 mm); 1.5 spacings reach the plate particle under
+  # each and its four lateral neighbours (sqrt(2) mm), 24 in all: 36.
+  grep -q "close at t = 0: 'plate' and 'sphere', 36 particles within the contact distance (1.5 x spacing)" \
+    "sph_touching.check.np$ranks.log" || fail "sph_touching on $ranks ranks: does not list the 36 particles within the contact distance"
   expect_ok fe_touching "$ranks"
   expect_ok allowed "$ranks"
   expect_error radius_in_mm "$ranks" "the model will not fit: about 1.13e+11 particles" "'sphere' (radius_in_mm.toml:15)" "another unit"

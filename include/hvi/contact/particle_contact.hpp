@@ -69,10 +69,13 @@ ParticleContactResult calc_particle_contact_forces(const ParticleContactInput& i
 // 0.23 where the particle of a body placed touching it sits, on any lattice offset. The depth is
 // that of the particle's centre, (C - 1/2) / kColourSlope other spacings (C rises 0.54 per spacing
 // across the surface), plus its own half spacing; C saturates about a spacing inside, so deeper
-// overlaps read as about a spacing (driver/setup_checks.hpp).
+// overlaps read as about a spacing (driver/setup_checks.hpp). `close` counts the owned particles
+// that start within the pair's contact distance of the other body without being inside it: their
+// distance is capped (cap_particle_contact_radii), so they start without force.
 struct ParticleOverlap {
   std::int64_t count = 0;
   double depth = 0.0;
+  std::int64_t close = 0;
 };
 inline constexpr double kInsideColour = 0.5;
 inline constexpr double kColourSlope = 0.54;

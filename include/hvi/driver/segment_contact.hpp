@@ -35,10 +35,12 @@ inline std::int64_t slave_key(const contact::Slave& slave) {
 
 // Slaves found behind a pair's faces by a compute(): how many went deeper than overlap_threshold,
 // and the deepest geometric penetration -gap (m). At t = 0 this is the initial penetration of the
-// bodies (driver/setup_checks.hpp).
+// bodies (driver/setup_checks.hpp). `close`: particles of a particle pair that start within the
+// contact distance of the other body, outside it (contact::ParticleOverlap); 0 for segment pairs.
 struct PairPenetration {
   std::int64_t count = 0;
   double depth = 0.0;
+  std::int64_t close = 0;
 };
 // An FE node deeper than a hundredth of the face's element depth (round-off and faceting stay far
 // below); a particle whose half-spacing sphere reaches deeper than half its radius (a particle
