@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "did_you_mean.hpp"
+#include "syntax_error.hpp"
 
 namespace hvi::deck::detail {
 
@@ -52,7 +53,11 @@ toml::table parse_toml(const std::string& text, const std::string& file) {
   try {
     return toml::parse(text, std::string_view(file));
   } catch (const toml::parse_error& error) {
-    throw InputError(location_in(file, error.source()), "", std::string(error.description()));
+    const SourceLocation at = location_in(file, error.source());
+    const SyntaxContext context = syntax_context(text, at.line, at.column);
+    std::string message(error.description());
+    if (!context.excerpt.empty()) message += "\n" + context.excerpt;
+    throw InputError(at, context.key, message);
   }
 }
 

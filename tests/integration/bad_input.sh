@@ -147,7 +147,10 @@ fi
 grep -q "^total: 250 particles" good_stdout || fail "hvi check good.toml: no 'total: 250 particles' line"
 
 for command in check run; do
-  expect_bad "TOML syntax error" prefix "syntax.toml:4:12: error: " -- $command syntax.toml
+  # The line and a caret under column 12, and the key the line defines.
+  expect_bad "TOML syntax error" line \
+    "syntax.toml:4:12: error: 'run.end_time': Error while parsing value: could not determine value type" \
+    --contains "$(printf '  end_time = = 1e-6\n             ^')" -- $command syntax.toml
   expect_bad "unknown key" line \
     "unknown_key.toml:16:1: error: 'body.spcing': unknown key 'spcing' in [[body]] 'bar'; did you mean 'spacing'?" \
     -- $command unknown_key.toml

@@ -84,9 +84,20 @@ TEST(DeckErrors, CannotReadDeck) {
   }
 }
 
-TEST(DeckErrors, TomlSyntaxError) {
+TEST(DeckErrors, TomlSyntaxErrorShowsTheLineWithACaretAndTheKey) {
   expect_deck_error(valid_deck_with(2, "end_time = = 1e-5"),
-                    {"deck.toml", 2, 12, "", "could not determine value type"});
+                    {"deck.toml", 2, 12, "run.end_time", "could not determine value type\n  end_time = = 1e-5\n             ^"});
+}
+
+TEST(DeckErrors, TomlSyntaxErrorCaretKeepsTabsAndNamesTheTableArrayKey) {
+  // Line 14 of the deck is in [[body]]; a tab before the key stays a tab under it, so the caret sits
+  // under the second '=' in any terminal.
+  expect_deck_error(valid_deck_with(14, "\tspacing = = 1e-3"),
+                    {"deck.toml", 14, 12, "body.spacing", "could not determine value type\n  \tspacing = = 1e-3\n  \t          ^"});
+}
+
+TEST(DeckErrors, TomlSyntaxErrorInAHeaderNamesNoKey) {
+  expect_deck_error(valid_deck_with(1, "[run"), {"deck.toml", 1, 5, "", "expected ']'"});
 }
 
 TEST(DeckErrors, UnknownKeyWithDidYouMean) {
