@@ -287,9 +287,11 @@ std::vector<TableReader> TableReader::array_of_tables(std::string_view key) cons
     const auto* entry = element.as_table();
     if (!entry) throw_at(file_, element, path(key), "expected a table, got " + type_name(element));
     const auto* entry_name = entry->get_as<std::string>("name");
-    const std::string what =
-        "[[" + name + "]] " +
-        (entry_name ? "'" + entry_name->get() + "'" : "#" + std::to_string(entries.size() + 1));
+    std::string what = "[[" + name + "]] ";
+    if (entry_name)
+      what.append("'").append(entry_name->get()).append("'");
+    else
+      what.append("#").append(std::to_string(entries.size() + 1));
     entries.emplace_back(*entry, file_, what, name);
   }
   return entries;

@@ -13,6 +13,7 @@
 #include "hvi/core/log.hpp"
 #include "hvi/core/timers.hpp"
 #include "hvi/deck/parser.hpp"
+#include "hvi/deck/restart_changes.hpp"
 #include "hvi/driver/closing_report.hpp"
 #include "hvi/driver/fragment_detection.hpp"
 #include "hvi/driver/impact_metrics_output.hpp"
@@ -348,9 +349,12 @@ deck::Model load_model(const RunOptions& options, MPI_Comm comm) {
   // The analyses do not change the physics: the deck given now decides them too.
   model.fragments = now.fragments;
   model.metrics = now.metrics;
-  if (deck::source_digest(now) != meta.digest)
+  if (deck::source_digest(now) != meta.digest) {
+    deck::refuse_physics_changes(model, now, *options.restart);
     log_info("note: " + options.deck + " differs from the deck stored in " + *options.restart +
-             "; its [run], [output] and [checkpoint] are used, the model comes from the checkpoint");
+             " in how the run is controlled only; its [run], [output], [checkpoint], [fragments] and [metrics] "
+             "are used, the model comes from the checkpoint");
+  }
   return model;
 }
 

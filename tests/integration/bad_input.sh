@@ -8,7 +8,7 @@
 # out of range (negative spacing, cfl > 1), unknown material name, missing include file, an error
 # inside an included material file; bad command lines (unknown option, missing deck, bad
 # --max-steps); restarts from a missing file, a file that is not HDF5 and an HDF5 file that is not
-# a checkpoint.
+# a checkpoint, and restarts whose deck changes the physics (a spacing, a density, a wall added).
 #
 # Usage (tests/CMakeLists.txt): bash bad_input.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
 set -u
@@ -209,6 +209,28 @@ else
   expect_bad "restart from a field output" line \
     "good_run/output_000000.h5: error: '--restart': not an hvi checkpoint (good_run/output_000000.h5: no /deck/sources (a field output, or not written by hvi?))" \
     -- run good.toml --restart good_run/output_000000.h5
+  # A restart whose deck changes the physics is refused at the changed key; one that changes only
+  # the run control ([run] end_time here) continues, with a note.
+  variant spacing_changed.toml 16 'spacing = 1e-3'
+  expect_bad "restart with a changed spacing" prefix \
+    "spacing_changed.toml:16:11: error: 'body.spacing': a restart cannot change the physics: 2e-3 in the deck stored in good_run/checkpoint_000000001.h5, 1e-3 now ([[body]] 'bar')." \
+    --contains "only [run], [output], [checkpoint], [fragments] and [metrics] may change" \
+    -- run spacing_changed.toml --restart good_run/checkpoint_000000001.h5
+  variant density_changed.toml 8 'density = 7800'
+  expect_bad "restart with a changed density" prefix \
+    "density_changed.toml:8:11: error: 'material.density': a restart cannot change the physics: 7850 in the deck stored in good_run/checkpoint_000000001.h5, 7800 now ([[material]] 'steel')." \
+    -- run density_changed.toml --restart good_run/checkpoint_000000001.h5
+  { cat good.toml; printf '\n[[wall]]\npoint = [0, 0, -1e-3]\nnormal = [0, 0, 1]\n'; } >wall_added.toml
+  expect_bad "restart with a wall added" prefix \
+    "wall_added.toml:19:1: error: 'wall': a restart cannot change the physics: absent in the deck stored in good_run/checkpoint_000000001.h5, 1 entry now." \
+    -- run wall_added.toml --restart good_run/checkpoint_000000001.h5
+  variant end_time_changed.toml 4 'end_time = 2e-6'
+  code=0
+  timeout 120 "$HVI" run end_time_changed.toml --restart good_run/checkpoint_000000001.h5 --max-steps 2 \
+    --out "$WORK/good_run" >end_time_changed.log 2>&1 || code=$?
+  ((code == 0)) || { fail "restart with a changed end_time: exit code $code, expected 0"; cat end_time_changed.log; }
+  grep -q "differs from the deck stored in good_run/checkpoint_000000001.h5 in how the run is controlled only" \
+    end_time_changed.log || fail "restart with a changed end_time: no note that the deck differs"
 fi
 
 echo "bad_input: $checks runs checked, $failures failures"
