@@ -5,6 +5,7 @@
 
 #include "hvi/core/error.hpp"
 #include "hvi/io/h5file.hpp"
+#include "hvi/io/row_checksum.hpp"
 
 namespace hvi::io {
 
@@ -38,6 +39,21 @@ void dispatch(FieldType type, Fn&& fn) {
     case FieldType::U8: fn(std::uint8_t{}); return;
   }
 }
+
+// The root attributes' checksum (the datasets carry their own, io/row_checksum.hpp): every
+// number of the meta data and the deck digest, in a fixed order.
+std::uint64_t meta_checksum(const CheckpointMeta& meta) {
+  std::vector<double> numbers = {meta.time, static_cast<double>(meta.step), meta.dt_prev, meta.dt, meta.external_work,
+                                 meta.initial_total_energy, meta.energy_scale, meta.hourglass_energy,
+                                 meta.contact_work, meta.contact_time_step, meta.tie_work,
+                                 static_cast<double>(meta.ties_released)};
+  numbers.insert(numbers.end(), meta.body_hourglass_energy.begin(), meta.body_hourglass_energy.end());
+  std::uint64_t sum = rows_checksum(std::span<const double>(numbers), 1, 0);
+  sum += row_hash(reinterpret_cast<const unsigned char*>(meta.digest.data()), meta.digest.size(), numbers.size());
+  return sum;
+}
+
+constexpr const char* kMetaChecksum = "meta_checksum";
 
 }  // namespace
 
@@ -106,6 +122,7 @@ void write_checkpoint(const std::string& path, MPI_Comm comm, const std::vector<
     file.write_attribute("/", "deck_digest", meta.digest);
     file.write_attribute("/", "ranks", size);
     file.write_attribute("/", "hvi_version", std::string(HVI_VERSION));
+    file.write_attribute("/", kMetaChecksum, static_cast<std::int64_t>(meta_checksum(meta)));
     for (const CheckpointTable& t : tables)
       for (int c = 0; c < t.table->column_count(); ++c) {
         if (!(t.table->info(c).flags & kPersistent)) continue;
@@ -151,6 +168,10 @@ CheckpointMeta read_checkpoint_meta(const std::string& path, MPI_Comm comm) {
     meta.ties_released = file.read_attribute_int64("/", "ties_released");
   }
   meta.digest = file.read_attribute_string("/", "deck_digest");
+  if (file.has_attribute("/", kMetaChecksum) &&
+      static_cast<std::uint64_t>(file.read_attribute_int64("/", kMetaChecksum)) != meta_checksum(meta))
+    throw InputError(path + ": its attributes (time, step, energies) do not match their checksum: the file was "
+                            "damaged or changed after hvi wrote it");
   meta.sources = decode_sources(file.read_blob("/deck/sources"));
   meta.schedule = file.read_blob("/driver/schedule");
   return meta;

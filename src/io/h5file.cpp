@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "hvi/core/error.hpp"
+#include "hvi/io/row_checksum.hpp"
 
 namespace hvi::io {
 
@@ -165,6 +166,9 @@ bool object_exists(hid_t file, const std::string& object) {
 }
 
 std::string quoted(const std::string& name) { return "'" + name + "'"; }
+
+// The attribute that holds a dataset's row checksum (io/row_checksum.hpp).
+constexpr const char* kChecksumAttribute = "hvi_checksum";
 
 // Using a closed (or moved-from) file is a programming error, not bad input; without this check
 // it would surface as a misleading "no dataset".
@@ -479,6 +483,40 @@ void H5File::write_rows(const std::string& dataset, std::span<const T> local, in
   const bool ok =
       H5Dwrite(handle.get(), native_type<T>(), memory.get(), file_space.get(), dxpl.get(), local.data()) >= 0;
   require_on_all_ranks<std::runtime_error>(ok, comm_, path_ + ": cannot write dataset " + quoted(dataset));
+  std::uint64_t checksum = rows_checksum(local, ncomp, first);
+  MPI_Allreduce(MPI_IN_PLACE, &checksum, 1, MPI_UINT64_T, MPI_SUM, comm_);
+  // Stored as int64 (the same bits), which read_attribute_int64 returns unchanged; HDF5 would
+  // clamp a uint64 above 2^63 read as int64.
+  const auto stored = static_cast<std::int64_t>(checksum);
+  write_attribute_on_all_ranks(file_, comm_, path_, dataset, kChecksumAttribute, H5T_NATIVE_INT64, &stored);
+}
+
+template <class T>
+void H5File::verify_rows(const std::string& dataset, std::span<const T> values, std::int64_t first,
+                         std::int64_t count, std::int64_t rows, int ncomp) const {
+  const Handle handle = open_dataset(file_, path_, dataset);
+  const Handle stored_type(H5Dget_type(handle.get()), H5Tclose);
+  // Files written by other programs (or before hvi stored checksums) have none; a read that
+  // converts the stored type sees other bytes than were hashed. Both are metadata, the same on
+  // every rank, so every rank decides alike.
+  if (H5Aexists(handle.get(), kChecksumAttribute) <= 0 || H5Tequal(stored_type.get(), native_type<T>()) <= 0) return;
+  std::int64_t stored = 0;
+  const Handle attribute(H5Aopen(handle.get(), kChecksumAttribute, H5P_DEFAULT), H5Aclose);
+  const bool readable = attribute.valid() && H5Aread(attribute.get(), H5T_NATIVE_INT64, &stored) >= 0;
+  // Which rows the ranks read together: each the whole dataset (checked alone), or shares that
+  // partition it in rank order (checked by the sum of the shares). Other reads are not checked.
+  std::array<int, 2> pattern{first == 0 && count == rows, first == exclusive_row_offset(count, comm_)};
+  std::int64_t total = 0;
+  MPI_Allreduce(MPI_IN_PLACE, pattern.data(), 2, MPI_INT, MPI_LAND, comm_);
+  MPI_Allreduce(&count, &total, 1, MPI_INT64_T, MPI_SUM, comm_);
+  std::uint64_t sum = rows_checksum(values, ncomp, first);
+  if (!pattern[0]) {
+    if (!pattern[1] || total != rows) return;
+    MPI_Allreduce(MPI_IN_PLACE, &sum, 1, MPI_UINT64_T, MPI_SUM, comm_);
+  }
+  if (!all_ranks(readable && sum == static_cast<std::uint64_t>(stored), comm_))
+    throw InputError(path_ + ": dataset " + quoted(dataset) +
+                     " does not match its checksum: the file was damaged or changed after hvi wrote it");
 }
 
 template <class T>
@@ -503,6 +541,7 @@ std::vector<T> H5File::read_rows(const std::string& dataset, std::int64_t first,
   const bool ok =
       H5Dread(handle.get(), native_type<T>(), memory.get(), file_space.get(), dxpl.get(), values.data()) >= 0;
   require_on_all_ranks<InputError>(ok, comm_, path_ + ": cannot read dataset " + quoted(dataset));
+  verify_rows<T>(dataset, values, first, count, shape.rows, shape.components);
   return values;
 }
 

@@ -1,18 +1,22 @@
 // Collective HDF5 files: rows of every element type written by ranks with different counts (one
-// of them none) and read back whole and in pieces, attributes, blobs, and errors that every rank
-// throws alike.
+// of them none) and read back whole and in pieces, attributes, blobs, errors that every rank
+// throws alike, and the checksums that refuse a damaged file.
 // ranks: 1 2 3
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 #include "hvi/core/error.hpp"
+#include "hvi/io/checkpoint.hpp"
 #include "hvi/io/h5file.hpp"
+#include "hvi/io/row_checksum.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -291,6 +295,108 @@ TEST(H5File, BadWritesThrowOnEveryRank) {
   // The file is still usable afterwards.
   file.write_rows<double>("/particles/density", std::vector<double>{2.0});
   file.close();
+}
+
+
+// ---- checksums (io/row_checksum.hpp) ----
+
+// Rank 0 changes one byte of the first place in `path` where `pattern` occurs; every rank waits.
+void damage_first(const std::string& path, const std::vector<unsigned char>& pattern) {
+  if (hvi::test::comm_rank() == 0) {
+    std::FILE* file = std::fopen(path.c_str(), "r+b");
+    ASSERT_NE(file, nullptr);
+    std::vector<unsigned char> bytes;
+    for (int c = std::fgetc(file); c != EOF; c = std::fgetc(file)) bytes.push_back(static_cast<unsigned char>(c));
+    const auto at = std::search(bytes.begin(), bytes.end(), pattern.begin(), pattern.end());
+    ASSERT_NE(at, bytes.end()) << "pattern not in " << path;
+    std::fseek(file, static_cast<long>(at - bytes.begin()) + 3, SEEK_SET);
+    std::fputc(at[3] ^ 0x01, file);  // one bit of the fourth byte
+    std::fclose(file);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+}
+
+template <class T>
+std::vector<unsigned char> bytes_of(const std::vector<T>& values) {
+  const auto* data = reinterpret_cast<const unsigned char*>(values.data());
+  return {data, data + values.size() * sizeof(T)};
+}
+
+TEST(H5FileChecksum, IsTheSameOnAnyRankCount) {
+  // The stored checksum is the sum over all rows whatever the ranks' shares: computed here from the
+  // whole table in one piece, it must match on 1, 2 and 3 ranks alike.
+  const std::string path = scratch() + "/checksum.h5";
+  const int rank = hvi::test::comm_rank();
+  {
+    H5File file = H5File::create(path, MPI_COMM_WORLD);
+    file.write_rows<double>("/values", rows_from<double>(first_row(rank), rows_on(rank), 3), 3);
+    file.close();
+  }
+  const std::vector<double> whole = rows_from<double>(0, total_rows(), 3);
+  const H5File file = H5File::open_read(path, MPI_COMM_WORLD);
+  EXPECT_EQ(static_cast<std::uint64_t>(file.read_attribute_int64("/values", "hvi_checksum")),
+            hvi::io::rows_checksum(std::span<const double>(whole), 3, 0));
+}
+
+TEST(H5FileChecksum, RowsDependOnTheirIndexAndEveryBit) {
+  const std::vector<double> a = {1.0, 2.0, 3.0, 4.0};
+  std::vector<double> swapped = {3.0, 4.0, 1.0, 2.0};  // the same rows in another order
+  std::vector<double> flipped = a;
+  flipped[2] = std::nextafter(flipped[2], 10.0);  // the last bit of one value
+  const auto sum = [](const std::vector<double>& v) { return hvi::io::rows_checksum(std::span<const double>(v), 2, 0); };
+  EXPECT_NE(sum(a), sum(swapped));
+  EXPECT_NE(sum(a), sum(flipped));
+  // Shares add up to the whole, in any order.
+  EXPECT_EQ(hvi::io::rows_checksum(std::span<const double>(a).first(2), 2, 0) +
+                hvi::io::rows_checksum(std::span<const double>(a).last(2), 2, 1),
+            sum(a));
+}
+
+TEST(H5FileChecksum, ADamagedDatasetIsRefusedOnEveryRank) {
+  const std::string path = scratch() + "/damaged.h5";
+  const int rank = hvi::test::comm_rank();
+  {
+    H5File file = H5File::create(path, MPI_COMM_WORLD);
+    file.write_rows<double>("/values", rows_from<double>(first_row(rank), rows_on(rank), 3), 3);
+    file.close();
+  }
+  damage_first(path, bytes_of(rows_from<double>(1, 1, 3)));
+  const H5File file = H5File::open_read(path, MPI_COMM_WORLD);
+  const std::int64_t total = total_rows();
+  const std::string expected = path + ": dataset '/values' does not match its checksum";
+  // Every rank reading everything, and the ranks' shares in rank order (as a restart reads).
+  for (const bool whole : {true, false}) {
+    SCOPED_TRACE(whole ? "whole" : "shares");
+    const int ranks = hvi::test::comm_size();
+    const std::int64_t first = whole ? 0 : total * rank / ranks;
+    const std::int64_t count = whole ? total : total * (rank + 1) / ranks - first;
+    try {
+      file.read_rows<double>("/values", first, count);
+      ADD_FAILURE() << "the damaged dataset was read";
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.message().rfind(expected, 0), 0u) << error.message();
+    }
+  }
+}
+
+TEST(H5FileChecksum, ADamagedCheckpointAttributeIsRefused) {
+  const std::string path = scratch() + "/checkpoint.h5";
+  hvi::FieldTable table;
+  table.add_column("id", hvi::FieldType::U64, 1, hvi::kPersistent);
+  table.resize(2);
+  hvi::io::CheckpointMeta meta;
+  meta.time = 1.2345678901234567e-3;
+  meta.step = 17;
+  meta.sources = {{"deck.toml", "[run]\nend_time = 1.0\n"}};
+  hvi::io::write_checkpoint(path, MPI_COMM_WORLD, table, 2, meta);
+  EXPECT_EQ(hvi::io::read_checkpoint_meta(path, MPI_COMM_WORLD).time, meta.time);
+  damage_first(path, bytes_of(std::vector<double>{meta.time}));
+  try {
+    hvi::io::read_checkpoint_meta(path, MPI_COMM_WORLD);
+    ADD_FAILURE() << "the damaged time was read";
+  } catch (const InputError& error) {
+    EXPECT_NE(error.message().find("do not match their checksum"), std::string::npos) << error.message();
+  }
 }
 
 }  // namespace

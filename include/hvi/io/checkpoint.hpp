@@ -9,7 +9,9 @@
 //   /driver/schedule    the output/history/checkpoint schedule (opaque text owned by the driver)
 //   attributes on "/":  time, step, dt_prev, dt, external_work, initial_total_energy, energy_scale,
 //                       hourglass_energy, contact_work, contact_time_step, tie_work (absent from
-//                       files of older versions: 0), deck_digest, ranks, hvi_version
+//                       files of older versions: 0), deck_digest, ranks, hvi_version, and
+//                       meta_checksum over the numbers and the digest; each dataset carries its
+//                       rows' checksum (io/row_checksum.hpp), so a damaged file is refused
 // The file is written as <path>.tmp and renamed once complete, so a checkpoint on disk is never
 // half-written.
 #include <mpi.h>

@@ -50,7 +50,10 @@ class H5File {
   void write_rows(const std::string& dataset, std::span<const T> local, int ncomp = 1);
 
   // Reads rows [first, first + count) of a dataset written by write_rows (count may be 0), each
-  // rank its own range; HDF5 converts from the stored type (e.g. float to double).
+  // rank its own range; HDF5 converts from the stored type (e.g. float to double). Every dataset
+  // write_rows writes carries a checksum of its rows (io/row_checksum.hpp); a read in which every
+  // rank reads all rows, or the ranks' ranges partition them in rank order, checks it and throws
+  // InputError "does not match its checksum" on every rank for a damaged file.
   template <class T>
   std::vector<T> read_rows(const std::string& dataset, std::int64_t first, std::int64_t count) const;
 
@@ -64,6 +67,9 @@ class H5File {
 
  private:
   H5File(std::string path, MPI_Comm comm, long long file_id);
+  template <class T>
+  void verify_rows(const std::string& dataset, std::span<const T> values, std::int64_t first, std::int64_t count,
+                   std::int64_t rows, int ncomp) const;
   std::string path_;
   MPI_Comm comm_ = MPI_COMM_NULL;
   long long file_ = -1;  // hid_t, kept opaque so this header does not pull in hdf5.h
