@@ -5,19 +5,21 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "hvi/core/error.hpp"
+
 namespace hvi::analysis {
 
 namespace {
 
 std::ofstream open_for_writing(const std::string& path) {
   std::ofstream out(path, std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) throw WriteError("cannot write " + path + errno_cause());
   return out;
 }
 
 void close_checked(std::ofstream& out, const std::string& path) {
   out.close();
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) throw WriteError("cannot write " + path + errno_cause());
 }
 
 std::string number(double value) {

@@ -1,5 +1,6 @@
 // hvi: the command line (docs/design.md "Command line"). Exit codes: 0 ok, 1 other failure, 2 bad input,
-// 3 numerical failure, 4 stopped by a signal after a checkpoint. Every rank takes the same decision, so no rank is left waiting.
+// 3 numerical failure, 4 stopped by a signal after a checkpoint, 5 an output file could not be
+// written. Every rank takes the same decision, so no rank is left waiting.
 #include <mpi.h>
 #include <petscsys.h>
 
@@ -17,6 +18,7 @@
 #include "hvi/core/log.hpp"
 #include "hvi/driver/material_driver.hpp"
 #include "hvi/driver/run.hpp"
+#include "hvi/io/h5file.hpp"
 
 namespace {
 
@@ -34,7 +36,8 @@ constexpr const char* kUsage = R"(usage:
   hvi --version | --help
 Run in parallel with: mpirun -n N hvi run DECK.toml
 Exit codes: 0 ok, 1 other failure, 2 bad input (deck, file, option), 3 numerical failure,
-4 stopped by SIGTERM/SIGINT after a checkpoint (resume with --restart).)";
+4 stopped by SIGTERM/SIGINT after a checkpoint (resume with --restart), 5 an output file could
+not be written (disk full, folder not writable).)";
 
 struct CommandLine {
   std::string command;
@@ -201,9 +204,20 @@ int main(int argc, char** argv) {
   } catch (const hvi::NumericalError& error) {
     hvi::log_error("stopped: numerical failure");
     code = hvi::kExitNumerical;
+  } catch (const hvi::WriteError& error) {
+    // Agreed on every rank (io and driver check each write): nothing more can be written there.
+    hvi::log_error(std::string("error: ") + error.what());
+    hvi::log_error("stopped: an output file could not be written; free space (or choose another --out) and "
+                   "restart from the last checkpoint");
+    code = hvi::kExitWriteFailed;
+    if (hvi::io::hdf5_write_failed()) MPI_Abort(MPI_COMM_WORLD, code);  // see io/h5file.hpp
   } catch (const std::exception& error) {
-    // Not necessarily collective: stop every rank rather than leave some waiting.
-    std::cerr << "hvi: error: " << error.what() << std::endl;
+    // Not necessarily collective: the other ranks may be waiting in a collective call this rank
+    // will never make, so stop them all now. What was last checkpointed stays restorable.
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    hvi::Log::instance().error_from_this_rank("hvi: error on rank " + std::to_string(rank) + ": " + error.what() +
+                                              " (stopping every rank; restart from the last checkpoint)");
     MPI_Abort(MPI_COMM_WORLD, hvi::kExitOther);
   }
   report_unused_petsc_options();

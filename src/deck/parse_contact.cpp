@@ -70,7 +70,8 @@ std::vector<ContactPair> parse_contacts(const TableReader& deck, const std::vect
           if (a != b || two.size() == 1) targets.emplace_back(std::min(a, b), std::max(a, b));
     }
     std::vector<ContactPair*> set;
-    for (const auto& [first, second] : targets) {
+    for (const std::pair<int, int>& target : targets) {
+      const int first = target.first, second = target.second;  // named for the lambdas below
       if (first == second) {
         // Self-contact (off unless asked for, as LS-DYNA's single-surface contact): the body's
         // surface nodes against its own faces.

@@ -50,6 +50,12 @@ bool before(const toml::source_position& a, const toml::source_position& b) {
 }  // namespace
 
 toml::table parse_toml(const std::string& text, const std::string& file) {
+  if (const TextPosition bad = first_bare_non_ascii(text); bad.line > 0) {
+    const SyntaxContext context = syntax_context(text, bad.line, bad.column);
+    throw InputError({file, bad.line, bad.column}, context.key,
+                     "unexpected character '" + bad.character +
+                         "': TOML allows characters beyond ASCII only in strings and comments\n" + context.excerpt);
+  }
   try {
     return toml::parse(text, std::string_view(file));
   } catch (const toml::parse_error& error) {

@@ -208,7 +208,7 @@ void write_csv(const std::string& path, const std::vector<Metric>& metrics) {
     out << metric.name << ',' << number << ',' << metric.unit << ",\"" << metric.meaning << "\"\n";
   }
   out.close();
-  if (!out) throw std::runtime_error("cannot write " + path);
+  if (!out) throw WriteError("cannot write " + path + errno_cause());
 }
 
 }  // namespace
@@ -224,7 +224,15 @@ void write_impact_metrics(Simulation& sim, const std::string& history, const std
     for (Metric& metric : impactor_metrics(sim)) metrics.push_back(std::move(metric));
   if (model.metrics.target >= 0)
     for (Metric& metric : target_metrics(sim)) metrics.push_back(std::move(metric));
-  if (rank == 0) write_csv(path, metrics);
+  std::string failure;
+  if (rank == 0) {
+    try {
+      write_csv(path, metrics);
+    } catch (const WriteError& error) {
+      failure = error.what();
+    }
+  }
+  agree_on_root_write_failure(failure, sim.comm());
 }
 
 }  // namespace hvi::driver

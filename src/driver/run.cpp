@@ -15,6 +15,7 @@
 #include "hvi/deck/parser.hpp"
 #include "hvi/deck/restart_changes.hpp"
 #include "hvi/driver/closing_report.hpp"
+#include "hvi/driver/fault_injection.hpp"
 #include "hvi/driver/fragment_detection.hpp"
 #include "hvi/driver/impact_metrics_output.hpp"
 #include "hvi/driver/model_size.hpp"
@@ -75,16 +76,6 @@ void make_output_dir(const std::string& dir, MPI_Comm comm) {
   problem.resize(length);
   MPI_Bcast(problem.data(), length, MPI_CHAR, 0, comm);
   throw InputError(problem);
-}
-
-// A failure on rank 0 (an unwritable file) stops every rank alike.
-void agree_on_failure(std::string failure, MPI_Comm comm) {
-  int length = static_cast<int>(failure.size());
-  MPI_Bcast(&length, 1, MPI_INT, 0, comm);
-  if (length == 0) return;
-  failure.resize(length);
-  MPI_Bcast(failure.data(), length, MPI_CHAR, 0, comm);
-  throw std::runtime_error(failure);
 }
 
 bool has_fem_bodies(const deck::Model& model) {
@@ -227,19 +218,30 @@ class Outputs {
     schedule_.outputs.push_back({sim.clock().time, file_name, sim.global_particle_count(),
                                  fem ? fem->global_nodes() : 0, fem ? fem->global_elements() : 0});
     schedule_.output_index += 1;
+    std::string failure;
     if (rank_ == 0) {
       std::vector<io::XdmfStep> steps;
       for (const OutputRecord& r : schedule_.outputs)
         steps.push_back(
             {r.time, r.file, {io::particle_grid(r.particles, extras_), io::mesh_grid(r.nodes, r.elements)}});
-      io::write_xdmf((fs::path(dir_) / "output.xdmf").string(), steps);
+      try {
+        io::write_xdmf((fs::path(dir_) / "output.xdmf").string(), steps);
+      } catch (const WriteError& error) {
+        failure = error.what();
+      }
     }
+    agree_on_root_write_failure(failure, comm_);
   }
 
-  void write_checkpoint(const Simulation& sim, const std::string& digest) {
+  // An emergency checkpoint (of a failing state) deletes no older one: the newest of those is the
+  // last good state to restart from.
+  void write_checkpoint(const Simulation& sim, const std::string& digest, bool emergency = false) {
     ScopedPhase phase(Phase::Checkpoint);
     char name[48];
     std::snprintf(name, sizeof name, "checkpoint_%09lld.h5", static_cast<long long>(sim.clock().step));
+    // A failure in the step a good checkpoint was just written at must not overwrite it.
+    if (emergency && !schedule_.checkpoints.empty() && schedule_.checkpoints.back() == name)
+      std::snprintf(name, sizeof name, "checkpoint_%09lld_failed.h5", static_cast<long long>(sim.clock().step));
     const std::string path = (fs::path(dir_) / name).string();
     io::CheckpointMeta meta;
     meta.time = sim.clock().time;
@@ -267,9 +269,15 @@ class Outputs {
     }
     io::write_checkpoint(path, comm_, tables, meta);
     log_info("checkpoint " + path);
+    if (emergency) {
+      log_error(schedule_.checkpoints.empty()
+                    ? std::string("no checkpoint of a good state was written before it: start again from the deck")
+                    : "the last good state is in " + (fs::path(dir_) / schedule_.checkpoints.back()).string() +
+                          " (restart from it with --restart, e.g. with a smaller [run] cfl)");
+    }
     schedule_.checkpoints.push_back(name);
     // Keep only the newest `keep`.
-    while (static_cast<int>(schedule_.checkpoints.size()) > model_.checkpoint.keep) {
+    while (!emergency && static_cast<int>(schedule_.checkpoints.size()) > model_.checkpoint.keep) {
       if (rank_ == 0) {
         std::error_code ignored;
         fs::remove(fs::path(dir_) / schedule_.checkpoints.front(), ignored);
@@ -289,11 +297,11 @@ class Outputs {
     if (rank_ == 0) {
       try {
         analysis::write_fragment_table(path, found.result.table);
-      } catch (const std::exception& error) {
+      } catch (const WriteError& error) {
         failure = error.what();
       }
     }
-    agree_on_failure(failure, comm_);
+    agree_on_root_write_failure(failure, comm_);
     return found.result.fragment;
   }
 
@@ -377,6 +385,7 @@ void check(const RunOptions& options, MPI_Comm comm) {
 
 int run(const RunOptions& options, MPI_Comm comm) {
   stop_on_signals();
+  const std::optional<InjectedFault> fault = injected_fault_from_environment();
   const deck::Model model = load_model(options, comm);
   const ModelSize model_size = estimate_model_size(model);
   refuse_models_that_cannot_fit(model, model_size, comm);
@@ -415,7 +424,7 @@ int run(const RunOptions& options, MPI_Comm comm) {
   }
   Outputs outputs(model, schedule, comm);
   const std::string history_path = (fs::path(model.output.dir) / "history.csv").string();
-  io::HistoryWriter history(history_path, history_columns(model), rank == 0,
+  io::HistoryWriter history(history_path, history_columns(model), comm,
                             options.restart ? sim.clock().step : -1);
 
   log_info("hvi " + std::string(HVI_VERSION) + ": " + (model.title.empty() ? options.deck : model.title));
@@ -457,6 +466,7 @@ int run(const RunOptions& options, MPI_Comm comm) {
       }
       if (clock.step > first_step && (last || schedule.checkpoint_due(clock.time, model.checkpoint)))
         outputs.write_checkpoint(sim, digest);
+      if (fault) inject_fault(*fault, sim, rank);
       if (!forces_ready) sim.compute_forces();  // decides dt^{n+1/2}
       forces_ready = false;
       if (clock.step == first_step) first_dt = clock.dt;
@@ -509,7 +519,7 @@ int run(const RunOptions& options, MPI_Comm comm) {
   } catch (const NumericalError& failure) {
     log_error("error: " + std::string(failure.what()));
     log_error("writing an emergency checkpoint of the state at step " + std::to_string(sim.clock().step));
-    outputs.write_checkpoint(sim, digest);
+    outputs.write_checkpoint(sim, digest, true);
     log_error("and a field output of it (" + output_name(schedule.output_index) + ")");
     outputs.write_fields(sim, true);
     throw;

@@ -193,6 +193,8 @@ SetupReport inspect_setup(const Simulation& sim) {
   report.pairs = sim.contact_pairs();
   report.overlaps = sim.initial_penetrations();
   report.extent = body_extents(sim);
+  const StepLimits& limits = sim.step_limits();
+  report.step_limit = std::min({limits.particles, limits.elements, limits.coupling});
   return report;
 }
 
@@ -273,6 +275,14 @@ std::vector<std::string> unit_warnings(const deck::Model& model, const SetupRepo
     else if (size > 10.0)
       warnings.push_back(who + format(": it spans %g m; hvi reads lengths in metres", size));
   }
+  // An end time in ms or us typed as seconds: more steps than any run takes (a billion steps is
+  // days on a cluster); max_steps bounds a run that is meant to stop early.
+  constexpr double kMostSteps = 1e9;
+  const double steps = model.run.end_time / report.step_limit;
+  if (std::isfinite(steps) && steps > kMostSteps && !(model.run.max_steps && *model.run.max_steps <= kMostSteps))
+    warnings.push_back(format("warning: [run] end_time %g s is about %.2g steps at the t = 0 step limit %.3g s; "
+                              "a time in ms or us typed as seconds? hvi reads SI units",
+                              model.run.end_time, steps, report.step_limit));
   return warnings;
 }
 

@@ -140,7 +140,7 @@ void write_checkpoint(const std::string& path, MPI_Comm comm, const std::vector<
     ok = !error;
   }
   MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
-  if (!ok) throw std::runtime_error("cannot rename " + temporary + " to " + path);
+  if (!ok) throw WriteError("cannot rename " + temporary + " to " + path);
 }
 
 CheckpointMeta read_checkpoint_meta(const std::string& path, MPI_Comm comm) {

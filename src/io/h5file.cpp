@@ -98,6 +98,9 @@ struct Status {
 
 Status failed() { return {false, hdf5_cause()}; }
 
+// Files left open after a failed write (H5File::abandon).
+int abandoned_files = 0;
+
 // Throws Error on every rank unless the step succeeded on every rank. `what` describes the step;
 // the rank that failed appends HDF5's cause, the others say that somebody else failed.
 template <class Error>
@@ -201,8 +204,9 @@ H5File H5File::create(const std::string& path, MPI_Comm comm) {
   const bool ok = file >= 0;
   const std::string cause = ok ? std::string() : hdf5_cause();
   if (!all_ranks(ok, comm)) {
-    if (ok) H5Fclose(file);
-    throw std::runtime_error(path + ": cannot create HDF5 file" + (ok ? " (failed on another rank)" : cause));
+    // Where it was created it stays open: closing is collective, and some ranks have no file.
+    if (ok) ++abandoned_files;
+    throw WriteError(path + ": cannot create HDF5 file" + (ok ? " (failed on another rank)" : cause));
   }
   return H5File(path, comm, file);
 }
@@ -228,15 +232,17 @@ H5File H5File::open_read(const std::string& path, MPI_Comm comm) {
 H5File::H5File(H5File&& other) noexcept
     : path_(std::move(other.path_)),
       comm_(std::exchange(other.comm_, MPI_COMM_NULL)),
-      file_(std::exchange(other.file_, H5I_INVALID_HID)) {}
+      file_(std::exchange(other.file_, H5I_INVALID_HID)),
+      abandoned_(std::exchange(other.abandoned_, false)) {}
 
 H5File& H5File::operator=(H5File&& other) noexcept {
   if (this != &other) {
     const QuietErrors quiet;
-    if (file_ >= 0) H5Fclose(file_);
+    if (file_ >= 0 && !abandoned_) H5Fclose(file_);
     path_ = std::move(other.path_);
     comm_ = std::exchange(other.comm_, MPI_COMM_NULL);
     file_ = std::exchange(other.file_, H5I_INVALID_HID);
+    abandoned_ = std::exchange(other.abandoned_, false);
   }
   return *this;
 }
@@ -244,14 +250,36 @@ H5File& H5File::operator=(H5File&& other) noexcept {
 // A destructor must not throw, so a failure to flush shows up only through an explicit close().
 H5File::~H5File() {
   const QuietErrors quiet;
-  if (file_ >= 0) H5Fclose(file_);
+  if (file_ >= 0 && !abandoned_) H5Fclose(file_);
+}
+
+bool hdf5_write_failed() { return abandoned_files > 0; }
+
+// After a failed write HDF5's collective state is undefined: closing the file can crash, or leave
+// the ranks waiting for each other inside HDF5 (seen with a full disk on 2 ranks). The file is left
+// open, and the application ends the job with MPI_Abort (hdf5_write_failed()).
+template <class Write>
+void H5File::guard_write(Write&& write) {
+  try {
+    write();
+  } catch (const WriteError&) {
+    abandon();
+    throw;
+  }
+}
+
+void H5File::abandon() {
+  if (abandoned_ || file_ < 0) return;
+  abandoned_ = true;
+  ++abandoned_files;
 }
 
 void H5File::close() {
-  if (file_ < 0) return;
+  if (file_ < 0 || abandoned_) return;
   const QuietErrors quiet;
   const bool ok = H5Fclose(std::exchange(file_, H5I_INVALID_HID)) >= 0;
-  require_on_all_ranks<std::runtime_error>(ok, comm_, path_ + ": cannot close HDF5 file");
+  if (!ok) ++abandoned_files;  // HDF5 may still hold it
+  require_on_all_ranks<WriteError>(ok, comm_, path_ + ": cannot close HDF5 file");
 }
 
 // ---- attributes ----
@@ -291,7 +319,7 @@ void write_attribute_on_all_ranks(long long file, MPI_Comm comm, const std::stri
                                   const std::string& object, const std::string& name, hid_t type,
                                   const void* value) {
   require_open(file, path);
-  require_on_all_ranks<std::runtime_error>(
+  require_on_all_ranks<WriteError>(
       put_attribute(file, object, name, type, value), comm,
       path + ": cannot write attribute " + quoted(name) + " on " + quoted(object));
 }
@@ -300,24 +328,24 @@ void write_attribute_on_all_ranks(long long file, MPI_Comm comm, const std::stri
 
 void H5File::write_attribute(const std::string& object, const std::string& name, double value) {
   const QuietErrors quiet;
-  write_attribute_on_all_ranks(file_, comm_, path_, object, name, H5T_NATIVE_DOUBLE, &value);
+  guard_write([&] { write_attribute_on_all_ranks(file_, comm_, path_, object, name, H5T_NATIVE_DOUBLE, &value); });
 }
 
 void H5File::write_attribute(const std::string& object, const std::string& name, std::int64_t value) {
   const QuietErrors quiet;
-  write_attribute_on_all_ranks(file_, comm_, path_, object, name, H5T_NATIVE_INT64, &value);
+  guard_write([&] { write_attribute_on_all_ranks(file_, comm_, path_, object, name, H5T_NATIVE_INT64, &value); });
 }
 
 void H5File::write_attribute(const std::string& object, const std::string& name, int value) {
   const QuietErrors quiet;
-  write_attribute_on_all_ranks(file_, comm_, path_, object, name, H5T_NATIVE_INT, &value);
+  guard_write([&] { write_attribute_on_all_ranks(file_, comm_, path_, object, name, H5T_NATIVE_INT, &value); });
 }
 
 void H5File::write_attribute(const std::string& object, const std::string& name, const std::string& value) {
   const QuietErrors quiet;
   const Handle type = utf8_string_type();
   const char* text = value.c_str();
-  write_attribute_on_all_ranks(file_, comm_, path_, object, name, type.get(), &text);
+  guard_write([&] { write_attribute_on_all_ranks(file_, comm_, path_, object, name, type.get(), &text); });
 }
 
 bool H5File::has_attribute(const std::string& object, const std::string& name) const {
@@ -447,6 +475,11 @@ Handle select_rows(hid_t file_space, int dataset_rank, std::int64_t first, std::
 
 template <class T>
 void H5File::write_rows(const std::string& dataset, std::span<const T> local, int ncomp) {
+  guard_write([&] { write_rows_once<T>(dataset, local, ncomp); });
+}
+
+template <class T>
+void H5File::write_rows_once(const std::string& dataset, std::span<const T> local, int ncomp) {
   const QuietErrors quiet;
   require_open(file_, path_);
   // Agree on the shape before the collective create: every rank must pass whole rows of the
@@ -472,7 +505,7 @@ void H5File::write_rows(const std::string& dataset, std::span<const T> local, in
   const Handle handle(H5Dcreate2(file_, dataset.c_str(), native_type<T>(), file_space.get(), lcpl.get(),
                                  dcpl.get(), H5P_DEFAULT),
                       H5Dclose);
-  require_on_all_ranks<std::runtime_error>(handle.valid(), comm_,
+  require_on_all_ranks<WriteError>(handle.valid(), comm_,
                                            path_ + ": cannot create dataset " + quoted(dataset));
 
   // A dataset without rows has no storage for H5Dwrite to address; every rank knows global_rows,
@@ -482,7 +515,7 @@ void H5File::write_rows(const std::string& dataset, std::span<const T> local, in
   const Handle dxpl = collective_transfer();
   const bool ok =
       H5Dwrite(handle.get(), native_type<T>(), memory.get(), file_space.get(), dxpl.get(), local.data()) >= 0;
-  require_on_all_ranks<std::runtime_error>(ok, comm_, path_ + ": cannot write dataset " + quoted(dataset));
+  require_on_all_ranks<WriteError>(ok, comm_, path_ + ": cannot write dataset " + quoted(dataset));
   std::uint64_t checksum = rows_checksum(local, ncomp, first);
   MPI_Allreduce(MPI_IN_PLACE, &checksum, 1, MPI_UINT64_T, MPI_SUM, comm_);
   // Stored as int64 (the same bits), which read_attribute_int64 returns unchanged; HDF5 would
@@ -580,6 +613,7 @@ std::string H5File::read_blob(const std::string& dataset) const {
 
 #define HVI_H5FILE_INSTANTIATE(T)                                                   \
   template void H5File::write_rows<T>(const std::string&, std::span<const T>, int); \
+  template void H5File::write_rows_once<T>(const std::string&, std::span<const T>, int); \
   template std::vector<T> H5File::read_rows<T>(const std::string&, std::int64_t, std::int64_t) const;
 HVI_H5FILE_INSTANTIATE(double)
 HVI_H5FILE_INSTANTIATE(float)

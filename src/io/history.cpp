@@ -1,9 +1,12 @@
 #include "hvi/io/history.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+
+#include "hvi/core/error.hpp"
 
 namespace hvi::io {
 
@@ -35,21 +38,32 @@ std::vector<std::string> rows_before(const std::string& path, std::int64_t step)
 
 }  // namespace
 
-HistoryWriter::HistoryWriter(const std::string& path, const std::vector<std::string>& columns, bool root,
+HistoryWriter::HistoryWriter(const std::string& path, const std::vector<std::string>& columns, MPI_Comm comm,
                              std::int64_t resume_before_step)
-    : root_(root), columns_(columns.size()) {
-  if (!root_) return;
-  std::vector<std::string> kept;
-  if (resume_before_step >= 0 && std::filesystem::exists(path)) kept = rows_before(path, resume_before_step);
-  out_.open(path, std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot write " + path);
-  out_ << join(columns) << '\n';
-  for (const std::string& row : kept) out_ << row << '\n';
-  out_.flush();
+    : path_(path), comm_(comm), columns_(columns.size()) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  root_ = rank == 0;
+  if (root_) {
+    std::vector<std::string> kept;
+    if (resume_before_step >= 0 && std::filesystem::exists(path)) kept = rows_before(path, resume_before_step);
+    out_.open(path, std::ios::trunc);
+    out_ << join(columns) << '\n';
+    for (const std::string& row : kept) out_ << row << '\n';
+    out_.flush();
+  }
+  require_written();
+}
+
+void HistoryWriter::require_written() {
+  agree_on_root_write_failure(root_ && !out_ ? "cannot write " + path_ + errno_cause() : std::string(), comm_);
 }
 
 void HistoryWriter::append(const std::vector<double>& values) {
-  if (!root_) return;
+  if (!root_) {
+    require_written();
+    return;
+  }
   char number[32];
   for (std::size_t i = 0; i < values.size(); ++i) {
     // step (column 1) as an integer, everything else with full precision
@@ -61,6 +75,7 @@ void HistoryWriter::append(const std::vector<double>& values) {
   }
   out_ << '\n';
   out_.flush();
+  require_written();
 }
 
 }  // namespace hvi::io

@@ -1,5 +1,7 @@
 #include "hvi/io/xdmf.hpp"
 
+#include "hvi/core/error.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -199,10 +201,10 @@ void write_xdmf(const std::string& path, const std::vector<XdmfStep>& steps) {
   std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
   out << text;
   out.close();
-  if (!out) throw std::runtime_error(temporary + ": cannot write XDMF file");
+  if (!out) throw WriteError(temporary + ": cannot write XDMF file" + errno_cause());
   std::error_code error;
   std::filesystem::rename(temporary, path, error);
-  if (error) throw std::runtime_error(path + ": cannot replace XDMF file (" + error.message() + ")");
+  if (error) throw WriteError(path + ": cannot replace XDMF file (" + error.message() + ")");
 }
 
 }  // namespace hvi::io

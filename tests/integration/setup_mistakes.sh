@@ -14,7 +14,8 @@
 #   allowed:      fe_overlap with allow_initial_penetration = true in its [[contact]]: fine;
 #   radius_in_mm: the sphere's radius = 3 (mm meant): 1.1e11 particles, refused before anything is
 #                 allocated (before: std::bad_alloc, exit 1);
-#   units_material, mesh_in_mm: a material in mm-ms-GPa, a mesh file in mm: warnings naming the value
+#   units_material, mesh_in_mm, end_time_in_ms: a material in mm-ms-GPa, a mesh file in mm, an end
+#                 time of 2000 s (2 ms meant, 1e10 steps): warnings naming the value
 #                 and the fix (scale = 1e-3), exit 0; mesh_scaled: the mesh with scale = 1e-3, no warning;
 #   -max-steps 20 (one dash): exit 2, "did you mean --max-steps" (before: PETSc ignored it).
 # Usage (tests/CMakeLists.txt): bash setup_mistakes.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
@@ -105,6 +106,7 @@ mesh_deck() {  # extra shape keys
   printf '%s\n[[body]]\nname = "block"\nmaterial = "steel"\nmethod = "fem"\nspacing = 1e-3\nshape = { kind = "mesh_file", file = "block_mm.k"%s }\n' "$steel" "$1"
 }
 mesh_deck "" > mesh_in_mm.toml
+sed 's/^end_time = 2e-6/end_time = 2e3/' sph_touching.toml > end_time_in_ms.toml  # 2 ms meant
 mesh_deck ", scale = 1e-3" > mesh_scaled.toml
 
 failures=0
@@ -169,6 +171,9 @@ for ranks in 1 2; do
   expect_ok mesh_in_mm "$ranks"
   grep -q "warning: body 'block': its mesh file spans 2 m; if its coordinates are millimetres, give the shape scale = 1e-3" \
     "mesh_in_mm.check.np$ranks.log" || fail "mesh_in_mm on $ranks ranks: no size warning"
+  expect_ok end_time_in_ms "$ranks"
+  grep -q "warning: \[run\] end_time 2000 s is about .* steps at the t = 0 step limit .* a time in ms or us typed as seconds?" \
+    "end_time_in_ms.check.np$ranks.log" || fail "end_time_in_ms on $ranks ranks: no warning for 2000 s"
   expect_ok mesh_scaled "$ranks"
   grep -q "warning" "mesh_scaled.check.np$ranks.log" && fail "mesh_scaled on $ranks ranks: a warning for a mesh in metres"
   grep -q "mass 1.570000e-05 kg" "mesh_scaled.check.np$ranks.log" || fail "mesh_scaled on $ranks ranks: the block's mass is not 1.57e-5 kg"

@@ -96,6 +96,30 @@ TEST(DeckErrors, TomlSyntaxErrorCaretKeepsTabsAndNamesTheTableArrayKey) {
                     {"deck.toml", 14, 12, "body.spacing", "could not determine value type\n  \tspacing = = 1e-3\n  \t          ^"});
 }
 
+TEST(DeckErrors, CharacterBeyondAsciiOutsideStringsAndCommentsIsASyntaxError) {
+  // toml++ 3.3 reaches __builtin_unreachable on U+00A1-U+0499 here (tests/fuzz found it): hvi
+  // refuses the text before toml++ sees it. The caret counts code points, not bytes.
+  expect_deck_error(valid_deck_with(2, "end_time = 1e-5 \u00e9"),
+                    {"deck.toml", 2, 17, "run.end_time",
+                     "unexpected character '\u00e9': TOML allows characters beyond ASCII only in strings and "
+                     "comments\n  end_time = 1e-5 \u00e9\n                  ^"});
+  expect_deck_error(valid_deck_with(1, "[\u039a]"), {"deck.toml", 1, 2, "", "unexpected character '\u039a'"});
+}
+
+TEST(DeckErrors, CharactersBeyondAsciiInStringsAndCommentsAreFine) {
+  const std::string deck = "title = \"\u039a\u00e9 \\\" \u00e9\"  # \u00fc\n" +
+                           valid_deck_with(2, "end_time = 1e-5  # 10 \u00b5s\n# '\"\u00e9") +
+                           "\n[[detonation]]\nbody = 'caf\u00e9'\npoint = [0, 0, 0]\n";
+  // Parsed past the strings and comments: the only error is the detonation's unknown body name.
+  try {
+    parse_deck("deck.toml", memory_reader({{"deck.toml", deck}}));
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& error) {
+    EXPECT_NE(error.message().find("caf\u00e9"), std::string::npos) << error.what();
+    EXPECT_EQ(error.message().find("unexpected character"), std::string::npos) << error.what();
+  }
+}
+
 TEST(DeckErrors, TomlSyntaxErrorInAHeaderNamesNoKey) {
   expect_deck_error(valid_deck_with(1, "[run"), {"deck.toml", 1, 5, "", "expected ']'"});
 }

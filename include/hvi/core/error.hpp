@@ -1,12 +1,23 @@
 #pragma once
-// Errors that cross layers. Exit codes (docs/design.md): 0 ok, 1 other, 2 bad input, 3 numerical failure.
+// Errors that cross layers. Exit codes (docs/design.md): 0 ok, 1 other, 2 bad input, 3 numerical
+// failure, 4 stopped by a signal, 5 an output file could not be written.
+#include <mpi.h>
+
 #include <stdexcept>
 #include <string>
 
 namespace hvi {
 
 // kExitStopped: SIGTERM or SIGINT stopped a run after it wrote a checkpoint to resume from.
-enum ExitCode : int { kExitOk = 0, kExitOther = 1, kExitBadInput = 2, kExitNumerical = 3, kExitStopped = 4 };
+// kExitWriteFailed: an output file could not be written (disk full, folder not writable).
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitOther = 1,
+  kExitBadInput = 2,
+  kExitNumerical = 3,
+  kExitStopped = 4,
+  kExitWriteFailed = 5
+};
 
 // Where in an input file something was found. line/column are 1-based; 0 means unknown.
 struct SourceLocation {
@@ -36,5 +47,19 @@ class NumericalError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// An output file that could not be written (no space left, a folder that is not writable); the
+// message names the file and the cause. Thrown on every rank alike, so the run ends cleanly.
+class WriteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Collective, for a file only rank 0 writes: throws WriteError on every rank when rank 0's
+// `failure` (the message) is not empty. The other ranks' argument is ignored.
+void agree_on_root_write_failure(const std::string& failure, MPI_Comm comm);
+
+// " (No space left on device)": errno's text, for a write that just failed.
+std::string errno_cause();
 
 }  // namespace hvi

@@ -19,12 +19,17 @@ class Log {
 
   void info(const std::string& line);   // stdout
   void error(const std::string& line);  // stderr
+  // From whichever rank calls it, without the others (a failure on one rank alone, just before
+  // it stops the job): stderr, and appended to run.log once that exists.
+  void error_from_this_rank(const std::string& line);
   bool is_root() const { return rank_ == 0; }
 
  private:
   Log() = default;
+  void copy_to_file(const std::string& line);
   int rank_ = 0;
   std::ofstream file_;
+  std::string path_;  // run.log, known on every rank
 };
 
 inline void log_info(const std::string& line) { Log::instance().info(line); }

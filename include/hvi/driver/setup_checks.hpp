@@ -35,6 +35,7 @@ struct SetupReport {
   std::vector<PairPenetration> overlaps;         // per pair; empty after a restart
   // Per body index: the box of its items' initial positions (for the messages).
   std::vector<std::array<double, 6>> extent;
+  double step_limit = 0.0;  // the controlling time-step limit of the first pass (s)
 };
 
 // Collective; after the first compute_forces() of a new run (the overlaps come from it).
@@ -45,8 +46,8 @@ std::vector<std::string> describe_setup(const deck::Model& model, const SetupRep
 
 // Warnings for values that look like another unit system (the deck is SI): a solid's density, shear
 // modulus or yield stress far outside what solids have, a body larger than 10 m, a mesh file that
-// spans more than a metre (millimetres read as metres: `scale = 1e-3`). A run can be right with
-// them, so they do not stop it.
+// spans more than a metre (millimetres read as metres: `scale = 1e-3`), an end time of more than
+// 1e9 steps (ms or us typed as s). A run can be right with them, so they do not stop it.
 std::vector<std::string> unit_warnings(const deck::Model& model, const SetupReport& report);
 
 // Throws InputError (exit 2) naming every error found: an empty region, items behind a wall, or an

@@ -1,7 +1,7 @@
 #pragma once
 // A collective parallel HDF5 file (MPI-IO driver). Every rank calls every method, in the same order,
 // with its own part of the data; rows are laid out in rank order. Errors throw hvi::InputError
-// naming the file and the dataset (reading) or std::runtime_error (writing), and a failure on any
+// naming the file and the dataset (reading) or hvi::WriteError (writing), and a failure on any
 // rank throws on every rank, so that no rank is left waiting in a collective call. HDF5's own
 // error stacks are not printed. `comm` must outlive the file.
 #include <mpi.h>
@@ -26,7 +26,7 @@ class H5File {
   H5File(const H5File&) = delete;
   H5File& operator=(const H5File&) = delete;
   ~H5File();     // closes; a failure to flush goes unreported, so writers call close()
-  void close();  // collective, idempotent; throws std::runtime_error if the file cannot be flushed
+  void close();  // collective, idempotent; throws WriteError if the file cannot be flushed
 
   const std::string& path() const { return path_; }
   MPI_Comm comm() const { return comm_; }
@@ -68,12 +68,23 @@ class H5File {
  private:
   H5File(std::string path, MPI_Comm comm, long long file_id);
   template <class T>
+  void write_rows_once(const std::string& dataset, std::span<const T> local, int ncomp);
+  // Runs `write`; a WriteError from it abandons the file (below) and goes on.
+  template <class Write>
+  void guard_write(Write&& write);
+  void abandon();
+  template <class T>
   void verify_rows(const std::string& dataset, std::span<const T> values, std::int64_t first, std::int64_t count,
                    std::int64_t rows, int ncomp) const;
   std::string path_;
   MPI_Comm comm_ = MPI_COMM_NULL;
   long long file_ = -1;  // hid_t, kept opaque so this header does not pull in hdf5.h
+  bool abandoned_ = false;  // left open after a failed write: never closed
 };
+
+// Whether a write has failed (WriteError) in this process. HDF5 cannot then be shut down safely:
+// its files stay open and the application ends the job with MPI_Abort instead of MPI_Finalize.
+bool hdf5_write_failed();
 
 // The first row this rank writes/reads when every rank has `local_rows` rows in rank order.
 std::int64_t exclusive_row_offset(std::int64_t local_rows, MPI_Comm comm);

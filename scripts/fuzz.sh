@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Fuzzes hvi's parsers (docs/reliability.md "Fuzzing"): builds tests/fuzz with clang (libFuzzer,
+# AddressSanitizer, UndefinedBehaviorSanitizer) and runs each target for SECONDS (default 60) from
+# a seed corpus of the decks, material files and meshes in the repository. An input that crashes,
+# trips a sanitizer, throws anything but hvi::InputError or runs over 10 s is a finding: libFuzzer
+# stops, saves it as OUT/<target>/crash-* (or timeout-*), and this script exits with 1.
+# Needs: clang, libclang-rt-14-dev (Debian), Open MPI headers.
+#
+# Usage: scripts/fuzz.sh [SECONDS]        (OUT: out/fuzz; BUILD: build-fuzz)
+set -uo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+seconds=${1:-60}
+build=${BUILD:-$root/build-fuzz}
+out=${OUT:-$root/out/fuzz}
+cmake -S "$root/tests/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null || exit 1
+cmake --build "$build" -j "$(nproc)" >/dev/null || { cmake --build "$build" 2>&1 | tail -20; exit 1; }
+
+# seeds TARGET FILE...: the target's corpus folder, seeded once.
+seeds() {
+  local dir=$out/$1
+  shift
+  mkdir -p "$dir/corpus"
+  cp -n "$@" "$dir/corpus/" 2>/dev/null
+  echo "$dir"
+}
+declare -A corpus
+corpus[deck]=$(seeds deck "$root"/decks/*.toml "$root"/tests/fuzz/seeds/*.toml)
+corpus[material_file]=$(seeds material_file "$root"/decks/materials/*.toml)
+corpus[mesh_gmsh]=$(seeds mesh_gmsh "$root"/tests/data/meshes/*.msh)
+corpus[mesh_lsdyna]=$(seeds mesh_lsdyna "$root"/tests/data/meshes/*.k)
+
+status=0
+for target in deck material_file mesh_gmsh mesh_lsdyna; do
+  dir=${corpus[$target]}
+  log=$dir/fuzz.log
+  # The deck target resolves includes against the repository's decks/ as hvi does.
+  (cd "$dir" && ASAN_OPTIONS=detect_leaks=0 "$build/fuzz_$target" -max_total_time="$seconds" -timeout=10 \
+    -max_len=16384 -print_final_stats=1 corpus >"$log" 2>&1)
+  code=$?
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+  if ((code != 0)); then
+    status=1
+    echo "fuzz_$target: FINDING after ${runs:-?} runs (exit $code): $(ls "$dir" | grep -E '^(crash|timeout|leak|oom)-' | head -1)"
+    grep -m3 -E "ERROR|runtime error|terminate called|what\(\)" "$log" | sed 's/^/  /'
+  else
+    echo "fuzz_$target: ${runs:-?} runs in ${seconds} s, corpus $(ls "$dir/corpus" | wc -l) inputs, no finding"
+  fi
+done
+exit $status

@@ -1,0 +1,32 @@
+# Fuzz targets for hvi's parsers (docs/reliability.md "Fuzzing"): libFuzzer with AddressSanitizer and
+# UndefinedBehaviorSanitizer, built with clang from the parser sources alone (no PETSc, HDF5 or
+# METIS). Every input must end in a result or hvi::InputError: any other exception, a crash, a
+# sanitizer report or a hang (-timeout) is a finding. Build and run with scripts/fuzz.sh.
+cmake_minimum_required(VERSION 3.20)
+project(hvi_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "the fuzz targets need clang (libFuzzer): cmake -DCMAKE_CXX_COMPILER=clang++")
+endif()
+find_package(MPI REQUIRED COMPONENTS CXX)
+
+set(HVI_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+file(GLOB DECK_SOURCES ${HVI_ROOT}/src/deck/*.cpp)
+set(PARSER_SOURCES ${DECK_SOURCES} ${HVI_ROOT}/src/core/error.cpp
+    ${HVI_ROOT}/src/geometry/mesh_import_gmsh.cpp ${HVI_ROOT}/src/geometry/mesh_import_lsdyna.cpp
+    ${HVI_ROOT}/src/geometry/mesh_import_text.cpp ${HVI_ROOT}/src/geometry/hex_mesh_quality.cpp)
+set(FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g -O1)
+
+add_library(hvi_parsers STATIC ${PARSER_SOURCES})
+target_include_directories(hvi_parsers PUBLIC ${HVI_ROOT}/include ${HVI_ROOT}/src/geometry)
+target_compile_definitions(hvi_parsers PUBLIC HVI_VERSION="fuzz" HVI_INSTALL_DECKS="${HVI_ROOT}/decks"
+                           HVI_SOURCE_DIR="${HVI_ROOT}")
+target_compile_options(hvi_parsers PUBLIC ${FUZZ_FLAGS})
+target_link_libraries(hvi_parsers PUBLIC MPI::MPI_CXX)
+
+foreach(target deck material_file mesh_gmsh mesh_lsdyna)
+  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE hvi_parsers)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()
