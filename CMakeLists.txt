@@ -14,6 +14,7 @@ endif()
 
 option(HVI_NATIVE "Tune for the build machine's CPU (-march=native)" ON)
 option(HVI_BUILD_TESTS "Build the test suite and benchmarks" ON)
+option(HVI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)
@@ -40,6 +41,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 if(HVI_NATIVE)
   add_compile_options(-march=native)
+endif()
+# Every error stops the run (no recovery), so a test fails on the first report; frame pointers keep
+# the reports' stacks readable at -O1.
+if(HVI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # The library: every layer under src/ (docs/design.md). app/main.cpp is the executable only.

@@ -15,6 +15,8 @@ packages=(
   libgtest-dev libgmock-dev
   # used by the tests and scripts (reading HDF5 output, plots)
   python3-h5py python3-numpy python3-matplotlib
+  # the parsers' fuzz targets (tests/fuzz: libFuzzer with clang)
+  clang libclang-rt-14-dev
 )
 
 missing=()
