@@ -509,13 +509,14 @@ void H5File::write_rows_once(const std::string& dataset, std::span<const T> loca
                                            path_ + ": cannot create dataset " + quoted(dataset));
 
   // A dataset without rows has no storage for H5Dwrite to address; every rank knows global_rows,
-  // so all skip the transfer together.
-  if (global_rows == 0) return;
-  const Handle memory = select_rows(file_space.get(), dataset_rank, first, local_rows, ncomp);
-  const Handle dxpl = collective_transfer();
-  const bool ok =
-      H5Dwrite(handle.get(), native_type<T>(), memory.get(), file_space.get(), dxpl.get(), local.data()) >= 0;
-  require_on_all_ranks<WriteError>(ok, comm_, path_ + ": cannot write dataset " + quoted(dataset));
+  // so all skip the transfer together (its checksum is 0, written all the same).
+  if (global_rows > 0) {
+    const Handle memory = select_rows(file_space.get(), dataset_rank, first, local_rows, ncomp);
+    const Handle dxpl = collective_transfer();
+    const bool ok =
+        H5Dwrite(handle.get(), native_type<T>(), memory.get(), file_space.get(), dxpl.get(), local.data()) >= 0;
+    require_on_all_ranks<WriteError>(ok, comm_, path_ + ": cannot write dataset " + quoted(dataset));
+  }
   std::uint64_t checksum = rows_checksum(local, ncomp, first);
   MPI_Allreduce(MPI_IN_PLACE, &checksum, 1, MPI_UINT64_T, MPI_SUM, comm_);
   // Stored as int64 (the same bits), which read_attribute_int64 returns unchanged; HDF5 would
