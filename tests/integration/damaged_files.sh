@@ -12,14 +12,11 @@
 # Usage (tests/CMakeLists.txt): bash damaged_files.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
 set -u
 HVI=${1:?usage: damaged_files.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC}
+SRC=${2:?source dir}
 WORK=${3:?work dir}
 MPIEXEC=${4:?mpiexec}
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+source "$SRC/tests/support/integration.sh"
 
 cat > model.toml <<'DECK'
 [run]
@@ -122,8 +119,4 @@ for k in $(seq 0 19); do
 done
 echo "   field output, one byte changed at 20 places: $refused refused, $unchanged with the intact result"
 
-if ((failures > 0)); then
-  echo "$failures failure(s)"
-  exit 1
-fi
-echo "damaged files are refused"
+finish "damaged files are refused"

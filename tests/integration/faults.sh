@@ -14,39 +14,15 @@
 # Usage (tests/CMakeLists.txt): bash faults.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
 set -u
 HVI=${1:?usage: faults.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC}
+SRC=${2:?source dir}
 WORK=${3:?work dir}
 MPIEXEC=${4:?mpiexec}
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+source "$SRC/tests/support/integration.sh"
 
-# An elastic block drifting at 1 m/s, a checkpoint every step (the newest kept).
-block() {  # EDGE (mm)
-  cat <<DECK
-[run]
-end_time = 1.0
-[output]
-history_interval = 0
-interval = 1.0
-[checkpoint]
-interval = 1e-12
-keep = 1
-[[material]]
-name = "steel"
-include = "materials/steel_elastic.toml"
-[[body]]
-name = "block"
-material = "steel"
-spacing = 1e-3
-shape = { kind = "box", min = [0, 0, 0], max = [$1e-3, $1e-3, $1e-3] }
-velocity = [0, 0, 1]
-DECK
-}
-block 8 >small.toml
-block 40 >large.toml
+# The block with a checkpoint every step (the newest kept).
+steel_block 8 "[checkpoint]" "interval = 1e-12" "keep = 1" >small.toml
+steel_block 40 "[checkpoint]" "interval = 1e-12" "keep = 1" >large.toml
 
 # reference DECK RANKS STEP: the last history row of an uninterrupted run to STEP.
 reference() {
@@ -153,8 +129,4 @@ kill_during_checkpoint() {
 kill_during_checkpoint "kill -9 of one rank" rank
 kill_during_checkpoint "kill -9 of the job" job
 
-if ((failures > 0)); then
-  echo "$failures failure(s)"
-  exit 1
-fi
-echo "faults stop every rank and leave a checkpoint that restarts exactly"
+finish "faults stop every rank and leave a checkpoint that restarts exactly"

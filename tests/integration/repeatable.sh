@@ -11,11 +11,7 @@ SRC=${2:?source dir}
 WORK=${3:?work dir}
 MPIEXEC=${4:?mpiexec}
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+source "$SRC/tests/support/integration.sh"
 
 # fingerprint CHECKPOINT: one line per dataset (its checksum) and per root attribute (its value).
 fingerprint() {
@@ -46,8 +42,4 @@ for deck in "$SRC"/decks/*.toml; do
   fi
 done
 
-if ((failures > 0)); then
-  echo "$failures failure(s)"
-  exit 1
-fi
-echo "every deck repeats bit for bit"
+finish "every deck repeats bit for bit"

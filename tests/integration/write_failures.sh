@@ -10,32 +10,14 @@
 # Usage (tests/CMakeLists.txt): bash write_failures.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
 set -u
 HVI=${1:?usage: write_failures.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC}
+SRC=${2:?source dir}
 WORK=${3:?work dir}
 MPIEXEC=${4:?mpiexec}
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
 [[ -c /dev/full ]] || { echo "FAIL: no /dev/full on this machine"; exit 1; }
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+source "$SRC/tests/support/integration.sh"
 
-cat >block.toml <<'DECK'
-[run]
-end_time = 1.0
-[output]
-history_interval = 0
-interval = 1.0
-[[material]]
-name = "steel"
-include = "materials/steel_elastic.toml"
-[[body]]
-name = "block"
-material = "steel"
-spacing = 1e-3
-shape = { kind = "box", min = [0, 0, 0], max = [6e-3, 6e-3, 6e-3] }
-velocity = [0, 0, 1]
-DECK
+steel_block 6 >block.toml
 
 for ranks in 1 2; do
   for file in history.csv output_000000.h5 checkpoint_000000004.h5.tmp output.xdmf.tmp metrics.csv run.log; do
@@ -63,8 +45,4 @@ code=0
 ((code == 2)) || fail "an output folder inside a file: exit code $code, not 2"
 grep -q "cannot create output folder not_a_folder/out" folder.log || fail "an output folder inside a file: not named"
 
-if ((failures > 0)); then
-  echo "$failures failure(s)"
-  exit 1
-fi
-echo "files that cannot be written stop the run cleanly"
+finish "files that cannot be written stop the run cleanly"
