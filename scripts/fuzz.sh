@@ -28,9 +28,10 @@ corpus[deck]=$(seeds deck "$root"/decks/*.toml "$root"/tests/fuzz/seeds/*.toml)
 corpus[material_file]=$(seeds material_file "$root"/decks/materials/*.toml)
 corpus[mesh_gmsh]=$(seeds mesh_gmsh "$root"/tests/data/meshes/*.msh)
 corpus[mesh_lsdyna]=$(seeds mesh_lsdyna "$root"/tests/data/meshes/*.k)
+corpus[points_csv]=$(seeds points_csv "$root"/tests/fuzz/seeds/points/*.csv)
 
 status=0
-for target in deck material_file mesh_gmsh mesh_lsdyna; do
+for target in deck material_file mesh_gmsh mesh_lsdyna points_csv; do
   dir=${corpus[$target]}
   log=$dir/fuzz.log
   # The deck target resolves includes against the repository's decks/ as hvi does.

@@ -15,17 +15,18 @@ set(HVI_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 file(GLOB DECK_SOURCES ${HVI_ROOT}/src/deck/*.cpp)
 set(PARSER_SOURCES ${DECK_SOURCES} ${HVI_ROOT}/src/core/error.cpp
     ${HVI_ROOT}/src/geometry/mesh_import_gmsh.cpp ${HVI_ROOT}/src/geometry/mesh_import_lsdyna.cpp
-    ${HVI_ROOT}/src/geometry/mesh_import_text.cpp ${HVI_ROOT}/src/geometry/hex_mesh_quality.cpp)
+    ${HVI_ROOT}/src/geometry/mesh_import_text.cpp ${HVI_ROOT}/src/geometry/hex_mesh_quality.cpp
+    ${HVI_ROOT}/src/analysis/point_cloud_csv.cpp ${HVI_ROOT}/src/core/field_table.cpp)
 set(FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g -O1)
 
 add_library(hvi_parsers STATIC ${PARSER_SOURCES})
-target_include_directories(hvi_parsers PUBLIC ${HVI_ROOT}/include ${HVI_ROOT}/src/geometry)
+target_include_directories(hvi_parsers PUBLIC ${HVI_ROOT}/include ${HVI_ROOT}/src/geometry ${HVI_ROOT}/src/analysis)
 target_compile_definitions(hvi_parsers PUBLIC HVI_VERSION="fuzz" HVI_INSTALL_DECKS="${HVI_ROOT}/decks"
                            HVI_SOURCE_DIR="${HVI_ROOT}")
 target_compile_options(hvi_parsers PUBLIC ${FUZZ_FLAGS})
 target_link_libraries(hvi_parsers PUBLIC MPI::MPI_CXX)
 
-foreach(target deck material_file mesh_gmsh mesh_lsdyna)
+foreach(target deck material_file mesh_gmsh mesh_lsdyna points_csv)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE hvi_parsers)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A short fuzz run of every parser in CI (docs/reliability.md "Fuzzing"): scripts/fuzz.sh with
-# 20 s per target (deck, material file, Gmsh and LS-DYNA meshes), built with clang, libFuzzer,
+# 20 s per target (deck, material file, Gmsh and LS-DYNA meshes, the CSV point clouds of
+# hvi fragments), built with clang, libFuzzer,
 # AddressSanitizer and UndefinedBehaviorSanitizer. Fails on any finding: a crash, a sanitizer
 # report, an exception other than hvi::InputError, or an input that takes over 10 s. Longer runs:
 # scripts/fuzz.sh SECONDS.
