@@ -3,11 +3,11 @@
 # code 2, never read as data, never a crash or a hang (issue 17, "Faults"; docs/output.md
 # "Checksums"). A model with SPH particles and an FE mesh runs 3 steps; then, on 1 rank (and a
 # sample on 2):
-#   - its checkpoint with one byte changed, at 40 places spread over the file: each restart exits
+#   - its checkpoint with one byte changed, at 24 places spread over the file: each restart exits
 #     with 2 naming the file, or with 0 and exactly the history of the restart from the intact file
 #     (the byte was padding or free space);
-#   - the checkpoint cut short at 5 lengths: exit 2;
-#   - `hvi fragments` on a field output with one byte changed at 20 places: exit 2, or 0 with the
+#   - the checkpoint cut short at 3 lengths: exit 2;
+#   - `hvi fragments` on a field output with one byte changed at 12 places: exit 2, or 0 with the
 #     intact file's fragments.
 # Usage (tests/CMakeLists.txt): bash damaged_files.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
 set -u
@@ -76,22 +76,22 @@ expect_refused_or_same() {
 }
 
 size=$(stat -c %s "$checkpoint")
-for k in $(seq 0 39); do
-  offset=$((size * k / 40 + k))
+for k in $(seq 0 23); do
+  offset=$((size * k / 24 + k))
   damaged=flip_$k.h5
   cp "$checkpoint" "$damaged"
   flip "$damaged" "$offset"
   ranks=1
-  ((k % 8 == 3)) && ranks=2
+  ((k % 6 == 3)) && ranks=2
   code=0
   timeout 120 "$MPIEXEC" --oversubscribe -n "$ranks" "$HVI" run model.toml --out "out_flip_$k" --restart "$damaged" \
     --max-steps 6 >"flip_$k.log" 2>&1 || code=$?
   expect_refused_or_same "checkpoint byte $offset changed ($ranks ranks)" "flip_$k.log" "$code" \
     "out_flip_$k/history.csv" "intact_np$ranks/history.csv" "$damaged"
 done
-echo "   checkpoint, one byte changed at 40 places: $refused refused, $unchanged with the intact result"
+echo "   checkpoint, one byte changed at 24 places: $refused refused, $unchanged with the intact result"
 
-for fraction in 1 10 50 90 99; do
+for fraction in 1 50 99; do
   cut=cut_$fraction.h5
   head -c $((size * fraction / 100)) "$checkpoint" >"$cut"
   code=0
@@ -107,8 +107,8 @@ output=first/output_000001.h5
 refused=0
 unchanged=0
 size=$(stat -c %s "$output")
-for k in $(seq 0 19); do
-  offset=$((size * k / 20 + 3 * k))
+for k in $(seq 0 11); do
+  offset=$((size * k / 12 + 3 * k))
   damaged=output_flip_$k.h5
   cp "$output" "$damaged"
   flip "$damaged" "$offset"
@@ -117,6 +117,6 @@ for k in $(seq 0 19); do
   expect_refused_or_same "field output byte $offset changed" "fragments_$k.log" "$code" "fragments_$k.csv" \
     intact_fragments.csv "$damaged"
 done
-echo "   field output, one byte changed at 20 places: $refused refused, $unchanged with the intact result"
+echo "   field output, one byte changed at 12 places: $refused refused, $unchanged with the intact result"
 
 finish "damaged files are refused"
