@@ -224,15 +224,7 @@ void write_impact_metrics(Simulation& sim, const std::string& history, const std
     for (Metric& metric : impactor_metrics(sim)) metrics.push_back(std::move(metric));
   if (model.metrics.target >= 0)
     for (Metric& metric : target_metrics(sim)) metrics.push_back(std::move(metric));
-  std::string failure;
-  if (rank == 0) {
-    try {
-      write_csv(path, metrics);
-    } catch (const WriteError& error) {
-      failure = error.what();
-    }
-  }
-  agree_on_root_write_failure(failure, sim.comm());
+  write_on_root(sim.comm(), [&] { write_csv(path, metrics); });
 }
 
 }  // namespace hvi::driver

@@ -218,19 +218,13 @@ class Outputs {
     schedule_.outputs.push_back({sim.clock().time, file_name, sim.global_particle_count(),
                                  fem ? fem->global_nodes() : 0, fem ? fem->global_elements() : 0});
     schedule_.output_index += 1;
-    std::string failure;
-    if (rank_ == 0) {
+    write_on_root(comm_, [&] {
       std::vector<io::XdmfStep> steps;
       for (const OutputRecord& r : schedule_.outputs)
         steps.push_back(
             {r.time, r.file, {io::particle_grid(r.particles, extras_), io::mesh_grid(r.nodes, r.elements)}});
-      try {
-        io::write_xdmf((fs::path(dir_) / "output.xdmf").string(), steps);
-      } catch (const WriteError& error) {
-        failure = error.what();
-      }
-    }
-    agree_on_root_write_failure(failure, comm_);
+      io::write_xdmf((fs::path(dir_) / "output.xdmf").string(), steps);
+    });
   }
 
   // An emergency checkpoint (of a failing state) deletes no older one: the newest of those is the
@@ -293,15 +287,7 @@ class Outputs {
     ScopedPhase phase(Phase::Fragments);
     const DetectedFragments found = detect_fragments(sim, *model_.fragments, model_.fragments->bodies);
     const std::string path = (fs::path(dir_) / fragment_table_name(schedule_.output_index)).string();
-    std::string failure;
-    if (rank_ == 0) {
-      try {
-        analysis::write_fragment_table(path, found.result.table);
-      } catch (const WriteError& error) {
-        failure = error.what();
-      }
-    }
-    agree_on_root_write_failure(failure, comm_);
+    write_on_root(comm_, [&] { analysis::write_fragment_table(path, found.result.table); });
     return found.result.fragment;
   }
 

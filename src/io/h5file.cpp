@@ -525,33 +525,39 @@ void H5File::write_rows_once(const std::string& dataset, std::span<const T> loca
   write_attribute_on_all_ranks(file_, comm_, path_, dataset, kChecksumAttribute, H5T_NATIVE_INT64, &stored);
 }
 
+namespace {
+
+// Collective, after a read_rows of `values` (rows [first, first + count) of `rows`) from the open
+// `dataset` named `name` in `path`: throws InputError on every rank when the rows' checksum
+// (io/row_checksum.hpp) does not match the stored one.
 template <class T>
-void H5File::verify_rows(const std::string& dataset, std::span<const T> values, std::int64_t first,
-                         std::int64_t count, std::int64_t rows, int ncomp) const {
-  const Handle handle = open_dataset(file_, path_, dataset);
-  const Handle stored_type(H5Dget_type(handle.get()), H5Tclose);
+void verify_rows(hid_t dataset, const std::string& path, const std::string& name, MPI_Comm comm,
+                 std::span<const T> values, std::int64_t first, std::int64_t count, std::int64_t rows, int ncomp) {
+  const Handle stored_type(H5Dget_type(dataset), H5Tclose);
   // Files written by other programs (or before hvi stored checksums) have none; a read that
   // converts the stored type sees other bytes than were hashed. Both are metadata, the same on
   // every rank, so every rank decides alike.
-  if (H5Aexists(handle.get(), kChecksumAttribute) <= 0 || H5Tequal(stored_type.get(), native_type<T>()) <= 0) return;
+  if (H5Aexists(dataset, kChecksumAttribute) <= 0 || H5Tequal(stored_type.get(), native_type<T>()) <= 0) return;
   std::int64_t stored = 0;
-  const Handle attribute(H5Aopen(handle.get(), kChecksumAttribute, H5P_DEFAULT), H5Aclose);
+  const Handle attribute(H5Aopen(dataset, kChecksumAttribute, H5P_DEFAULT), H5Aclose);
   const bool readable = attribute.valid() && H5Aread(attribute.get(), H5T_NATIVE_INT64, &stored) >= 0;
   // Which rows the ranks read together: each the whole dataset (checked alone), or shares that
   // partition it in rank order (checked by the sum of the shares). Other reads are not checked.
-  std::array<int, 2> pattern{first == 0 && count == rows, first == exclusive_row_offset(count, comm_)};
+  std::array<int, 2> pattern{first == 0 && count == rows, first == exclusive_row_offset(count, comm)};
   std::int64_t total = 0;
-  MPI_Allreduce(MPI_IN_PLACE, pattern.data(), 2, MPI_INT, MPI_LAND, comm_);
-  MPI_Allreduce(&count, &total, 1, MPI_INT64_T, MPI_SUM, comm_);
+  MPI_Allreduce(MPI_IN_PLACE, pattern.data(), 2, MPI_INT, MPI_LAND, comm);
+  MPI_Allreduce(&count, &total, 1, MPI_INT64_T, MPI_SUM, comm);
   std::uint64_t sum = rows_checksum(values, ncomp, first);
   if (!pattern[0]) {
     if (!pattern[1] || total != rows) return;
-    MPI_Allreduce(MPI_IN_PLACE, &sum, 1, MPI_UINT64_T, MPI_SUM, comm_);
+    MPI_Allreduce(MPI_IN_PLACE, &sum, 1, MPI_UINT64_T, MPI_SUM, comm);
   }
-  if (!all_ranks(readable && sum == static_cast<std::uint64_t>(stored), comm_))
-    throw InputError(path_ + ": dataset " + quoted(dataset) +
+  if (!all_ranks(readable && sum == static_cast<std::uint64_t>(stored), comm))
+    throw InputError(path + ": dataset " + quoted(name) +
                      " does not match its checksum: the file was damaged or changed after hvi wrote it");
 }
+
+}  // namespace
 
 template <class T>
 std::vector<T> H5File::read_rows(const std::string& dataset, std::int64_t first, std::int64_t count) const {
@@ -575,7 +581,7 @@ std::vector<T> H5File::read_rows(const std::string& dataset, std::int64_t first,
   const bool ok =
       H5Dread(handle.get(), native_type<T>(), memory.get(), file_space.get(), dxpl.get(), values.data()) >= 0;
   require_on_all_ranks<InputError>(ok, comm_, path_ + ": cannot read dataset " + quoted(dataset));
-  verify_rows<T>(dataset, values, first, count, shape.rows, shape.components);
+  verify_rows<T>(handle.get(), path_, dataset, comm_, values, first, count, shape.rows, shape.components);
   return values;
 }
 

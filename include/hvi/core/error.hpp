@@ -59,6 +59,22 @@ class WriteError : public std::runtime_error {
 // `failure` (the message) is not empty. The other ranks' argument is ignored.
 void agree_on_root_write_failure(const std::string& failure, MPI_Comm comm);
 
+// Collective: runs `write` on rank 0 alone; a WriteError it throws is thrown on every rank.
+template <class Write>
+void write_on_root(MPI_Comm comm, Write&& write) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  std::string failure;
+  if (rank == 0) {
+    try {
+      write();
+    } catch (const WriteError& error) {
+      failure = error.what();
+    }
+  }
+  agree_on_root_write_failure(failure, comm);
+}
+
 // " (No space left on device)": errno's text, for a write that just failed.
 std::string errno_cause();
 

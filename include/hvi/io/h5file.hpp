@@ -73,9 +73,6 @@ class H5File {
   template <class Write>
   void guard_write(Write&& write);
   void abandon();
-  template <class T>
-  void verify_rows(const std::string& dataset, std::span<const T> values, std::int64_t first, std::int64_t count,
-                   std::int64_t rows, int ncomp) const;
   std::string path_;
   MPI_Comm comm_ = MPI_COMM_NULL;
   long long file_ = -1;  // hid_t, kept opaque so this header does not pull in hdf5.h
