@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hvi/sph/kernels.hpp"
+#include "hvi/sph/pair_activity.hpp"
 
 namespace hvi::contact {
 
@@ -91,10 +92,10 @@ ParticleContactResult calc_particle_contact_forces(const ParticleContactInput& i
   const sph::NeighbourList& list = *in.list;
   std::vector<double> stiffness_sum(in.n_owned, 0.0);
   for (std::size_t a = 0; a < in.n_owned; ++a) {
-    if (in.failed[a]) continue;
+    if (in.failed[a] == sph::Removed) continue;  // failed particles still touch, in compression
     for (std::int32_t j = list.offsets[a]; j < list.offsets[a + 1]; ++j) {
       const std::size_t b = static_cast<std::size_t>(list.neighbours[j]);
-      if (in.failed[b]) continue;
+      if (in.failed[b] == sph::Removed) continue;
       const int p = in.pair_of[in.body[a] * in.bodies + in.body[b]];
       if (p < 0) continue;
       const deck::ContactPair& pair = in.pairs[p];

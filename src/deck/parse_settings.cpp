@@ -65,12 +65,16 @@ const std::vector<Option<SmoothingUpdate>> kSmoothingUpdates = {{"divergence", S
                                                                 {"density", SmoothingUpdate::Density},
                                                                 {"constant", SmoothingUpdate::Constant}};
 
+const std::vector<Option<ViscositySwitch>> kViscositySwitches = {{"none", ViscositySwitch::None},
+                                                                 {"balsara", ViscositySwitch::Balsara}};
+
 ArtificialViscosity parse_viscosity(const TableReader& viscosity) {
-  viscosity.reject_unknown_keys({"alpha", "beta", "eps"});
+  viscosity.reject_unknown_keys({"alpha", "beta", "eps", "switch"});
   ArtificialViscosity out;
   out.alpha = viscosity.optional_number("alpha", Range::at_least(0)).value_or(out.alpha);
   out.beta = viscosity.optional_number("beta", Range::at_least(0)).value_or(out.beta);
   out.eps = viscosity.optional_number("eps", Range::above(0)).value_or(out.eps);
+  out.limiter = viscosity.optional_choice("switch", kViscositySwitches).value_or(out.limiter);
   return out;
 }
 

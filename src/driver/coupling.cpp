@@ -8,6 +8,7 @@
 
 #include "hvi/core/timers.hpp"
 #include "hvi/driver/simulation.hpp"
+#include "hvi/sph/pair_activity.hpp"
 
 namespace hvi::driver {
 
@@ -138,8 +139,8 @@ void Simulation::calc_segment_contact_forces() {
   fem_->contact_segments(segments_, corner_rows_);
   fem_->contact_slaves(slaves_, slave_rows_);
   const std::size_t node_slaves = slaves_.size();
-  // The unfailed particles of SPH bodies in contact with an FE body, each with half its spacing as
-  // its radius (as on a wall).
+  // The particles of SPH bodies in contact with an FE body, each with half its spacing as its radius
+  // (as on a wall); failed ones too (contact is compression only), not those removed in vacuum.
   std::vector<std::uint8_t> slave_body(model_.bodies.size(), 0);
   for (const deck::ContactPair& pair : contact_->pairs())
     for (const int b : {pair.first, pair.second})
@@ -152,7 +153,7 @@ void Simulation::calc_segment_contact_forces() {
   const auto failed = p.u8(p.col.failed);
   const auto id = p.table.get<std::uint64_t>(p.col.id);
   for (std::size_t i = 0; i < p.n_owned; ++i) {
-    if (!slave_body[body[i]] || failed[i]) continue;
+    if (!slave_body[body[i]] || failed[i] == sph::Removed) continue;
     contact::Slave slave;
     slave.id = static_cast<std::int64_t>(id[i]);
     slave.body = body[i];
@@ -170,7 +171,7 @@ void Simulation::calc_segment_contact_forces() {
   contact_->compute(slaves_, segments_, slave_force_, reactions_, slave_depth_, slave_stick_);
   if (!initial_contacts_recorded_) initial_segment_penetration_ = contact_->pair_penetration();
   // Each slave's engaged depth and stick for the next step; a node or particle that is no slave now
-  // (not on the surface, failed) is out of contact.
+  // (not on the surface, removed) is out of contact.
   std::span<double> node_depth = fem_->contact_depth(), particle_depth = particles_.f64(p.col.contact_depth);
   std::span<double> node_stick = fem_->contact_stick(), particle_stick = particles_.f64(p.col.contact_stick);
   for (std::span<double> column : {node_depth, particle_depth, node_stick, particle_stick})

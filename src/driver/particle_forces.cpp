@@ -46,11 +46,13 @@ void Simulation::compute_forces_for_particles() {
   {
     ScopedPhase phase(Phase::MaterialUpdate);
     update_materials_for_particles();
+    update_viscosity_switch();
   }
   {
     ScopedPhase phase(Phase::HaloExchange);
-    decomposition_.halo().bcast(p.table,
-                                {col.density, col.smoothing_length, col.pair_stress, col.sound_speed, col.failed});
+    std::vector<int> columns = {col.density, col.smoothing_length, col.pair_stress, col.sound_speed, col.failed};
+    if (viscosity_switched()) columns.push_back(col.viscosity_switch);
+    decomposition_.halo().bcast(p.table, columns);
   }
   update_pair_activity();  // particles that failed in this update leave the force loop already
 
@@ -60,6 +62,7 @@ void Simulation::compute_forces_for_particles() {
   forces.sound_speed = p.f64(col.sound_speed);
   forces.pair_stress = p.f64(col.pair_stress);
   forces.viscosity = model_.sph.viscosity;
+  if (viscosity_switched()) forces.viscosity_switch = p.f64(col.viscosity_switch);
   {
     ScopedPhase phase(Phase::Forces);
     sph::calc_forces_for_particles(model_.sph.kernel, form, forces,
@@ -67,13 +70,25 @@ void Simulation::compute_forces_for_particles() {
   }
 }
 
+bool Simulation::viscosity_switched() const {
+  return model_.sph.viscosity.limiter == deck::ViscositySwitch::Balsara;
+}
+
+void Simulation::update_viscosity_switch() {
+  if (!viscosity_switched()) return;
+  sph::ParticleSet& p = particles_;
+  const auto L = p.f64(p.col.velocity_gradient), c = p.f64(p.col.sound_speed), h = p.f64(p.col.smoothing_length);
+  auto f = p.f64(p.col.viscosity_switch);
+  for (std::size_t i = 0; i < p.n_owned; ++i) f[i] = sph::balsara_switch(&L[9 * i], c[i], h[i]);
+}
+
 void Simulation::update_pair_activity() {
   // Purely local: each rank decides for its own listed pairs from flags it has (ghost flags arrive
   // with the halo), and the decision for a pair does not depend on which rank makes it.
   sph::ParticleSet& p = particles_;
   const auto failed = p.u8(p.col.failed);
-  const std::size_t failed_rows = static_cast<std::size_t>(std::count(failed.begin(), failed.end(), 1));
-  if (failed_rows == 0) {
+  const bool any_failed = std::any_of(failed.begin(), failed.end(), [](std::uint8_t f) { return f != sph::Intact; });
+  if (!any_failed) {
     pair_active_.clear();
   } else {
     sph::PairActivityInput in;
@@ -83,6 +98,7 @@ void Simulation::update_pair_activity() {
     in.n_owned = p.n_owned;
     in.list = &list_;
     in.visibility = model_.sph.failure_visibility;
+    in.failed_carry_compression = !total_lagrangian() && sph::pair_form(model_.sph) != sph::PairForm::Fluid;
     sph::compute_pair_activity(in, pair_active_);
   }
 }
@@ -107,7 +123,7 @@ bool Simulation::update_material_of_particle(std::size_t i, const double* L, dou
   st.temperature = T[i];
   st.damage = {damage[i], plastic_work[i], critical_work[i]};
   st.burn_fraction = burn[i];
-  st.failed = failed[i] != 0;
+  st.failed = failed[i] != sph::Intact;
   const material::PointContext context{clock_.time, p.f64(col.lighting_time)[i], p.f64(col.spacing)[i]};
   c[i] = material::update_material_point(materials_[p.i32(col.material)[i]], L, clock_.dt_prev, rho_new, context, st);
   rho[i] = st.density;
@@ -122,11 +138,13 @@ bool Simulation::update_material_of_particle(std::size_t i, const double* L, dou
   critical_work[i] = st.damage.critical_work;
   burn[i] = st.burn_fraction;
   const material::MaterialModel& model = materials_[p.i32(col.material)[i]];
-  if (!model.has_strength() && rho_new < model_.sph.vacuum_density_ratio * model.rho0) {
-    st.failed = true;
+  if (failed[i] == sph::Removed ||
+      (!model.has_strength() && rho_new < model_.sph.vacuum_density_ratio * model.rho0)) {
+    failed[i] = sph::Removed;
     pressure[i] = 0.0;
+  } else {
+    failed[i] = st.failed ? sph::Failed : sph::Intact;
   }
-  failed[i] = st.failed ? 1 : 0;
   return rho_new > 0.0 && std::isfinite(e[i]);
 }
 
@@ -184,8 +202,9 @@ double Simulation::calc_time_step_for_particles() const {
   double dt = std::numeric_limits<double>::max();
   const auto failed = p.u8(p.col.failed);
   for (std::size_t i = 0; i < p.n_owned; ++i) {
-    // A failed particle is in no pair (its wall contacts have their own limit below).
-    if (failed[i]) continue;
+    // A removed particle is in no pair (its wall contacts have their own limit below); a failed one
+    // still is, in compression.
+    if (failed[i] == sph::Removed) continue;
     dt = std::min(dt, particle_time_step(cfl, h[i], c[i], mu[i], model_.sph.viscosity));
     // A particle's volume may change by at most about cfl per step: explosion products expanding
     // into vacuum otherwise outrun the CFL condition of their (falling) sound speed.

@@ -1,4 +1,5 @@
 #include "hvi/driver/simulation.hpp"
+#include "hvi/sph/pair_activity.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -347,7 +348,7 @@ void Simulation::drift() {
     ties_->follow(particles_, *fem_, dt);
   }
 
-  // How far the particles have moved since the lists were built. A failed particle is in no pair,
+  // How far the particles have moved since the lists were built. A removed particle is in no pair,
   // so how far it has flown does not make the lists stale (products expanded into vacuum move at
   // km/s and otherwise force a rebuild every step). Fragment detection that links failed particles
   // needs them among the ghosts, though.
@@ -363,7 +364,7 @@ void Simulation::drift() {
       const double d = x[3 * i + c] - x_build[3 * i + c];
       d2 += d * d;
     }
-    if (!failed[i] || failed_count) displacement2 = std::max(displacement2, d2);
+    if (failed[i] != sph::Removed || failed_count) displacement2 = std::max(displacement2, d2);
     // Total-Lagrangian bonds come from the reference configuration: h does not move them.
     if (!total_lagrangian()) h_growth = std::max(h_growth, h[i] - h_build[i]);
   }

@@ -86,11 +86,13 @@ void Simulation::compute_forces_total_lagrangian() {
   {
     ScopedPhase phase(Phase::MaterialUpdate);
     update_materials_total_lagrangian();
+    update_viscosity_switch();
   }
   {
     ScopedPhase phase(Phase::HaloExchange);
-    decomposition_.halo().bcast(p.table,
-                                {col.density, col.smoothing_length, col.pair_stress, col.sound_speed, col.failed});
+    std::vector<int> columns = {col.density, col.smoothing_length, col.pair_stress, col.sound_speed, col.failed};
+    if (viscosity_switched()) columns.push_back(col.viscosity_switch);
+    decomposition_.halo().bcast(p.table, columns);
   }
   update_pair_activity();
   reference.pair_active = pair_active_;
@@ -115,6 +117,7 @@ void Simulation::compute_forces_total_lagrangian() {
   viscous.pair_stress = zero_stress_;
   viscous.sound_speed = p.f64(col.sound_speed);
   viscous.viscosity = model_.sph.viscosity;
+  if (viscosity_switched()) viscous.viscosity_switch = p.f64(col.viscosity_switch);
   std::vector<double> viscous_acceleration(3 * p.n_total());
   sph::calc_forces_for_particles(model_.sph.kernel, sph::PairForm::Corrected, viscous,
                                  {viscous_acceleration, p.f64(col.heating_rate), p.f64(col.signal_rate)});

@@ -85,7 +85,11 @@ XdmfGrid write_particles(H5File& file, const sph::ParticleSet& p, std::span<cons
   write_column<double>(file, "von_mises", std::span<const double>(von_mises), n, 1);
   write_column<std::int32_t>(file, "body", p.i32(col.body), n, 1);
   write_column<std::int32_t>(file, "material", p.i32(col.material), n, 1);
-  write_column<std::uint8_t>(file, "failed", p.u8(col.failed), n, 1);
+  // 0 or 1 (docs/output.md): a particle removed in vacuum (sph::Removed) has failed too.
+  const auto failure = p.u8(col.failed);
+  std::vector<std::uint8_t> failed(n);
+  for (std::size_t i = 0; i < n; ++i) failed[i] = failure[i] != 0 ? 1 : 0;
+  write_column<std::uint8_t>(file, "failed", std::span<const std::uint8_t>(failed), n, 1);
   const std::vector<std::int32_t> ranks(n, rank);
   write_column<std::int32_t>(file, "rank", std::span<const std::int32_t>(ranks), n, 1);
 

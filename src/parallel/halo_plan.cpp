@@ -59,7 +59,7 @@ void HaloPlan::build(FieldTable& table, std::size_t n_owned, std::span<const Sen
   HVI_PETSC(PetscSFSetUp(sf_));
 }
 
-void HaloPlan::bcast(FieldTable& table, std::initializer_list<int> columns) const {
+void HaloPlan::bcast(FieldTable& table, std::span<const int> columns) const {
   // Roots (owned rows) and leaves (ghost rows) are disjoint rows of the same array.
   for (const int c : columns) {
     void* data = table.raw(c);

@@ -22,23 +22,31 @@ bool in_shadow(const double* eye, const double* blocker, double r, const double*
   return off_axis2 < cone * cone;
 }
 
+// The flags of a pair of a (listed row) and b from their failure states.
+std::uint8_t pair_sides(std::uint8_t a, std::uint8_t b, bool failed_carry_compression) {
+  if (a == Intact && b == Intact) return kPairFull;
+  if (a == Removed || b == Removed || !failed_carry_compression) return kPairCut;
+  if (a == Failed && b == Failed) return kPairFull;
+  return a == Failed ? kPairSideA : kPairSideB;
+}
+
 }  // namespace
 
 std::size_t compute_pair_activity(const PairActivityInput& in, std::vector<std::uint8_t>& active) {
   const NeighbourList& list = *in.list;
-  active.assign(list.pair_count(), 1);
-  std::size_t cut = 0;
+  active.assign(list.pair_count(), kPairFull);
+  std::size_t reduced = 0;
   const auto failed = in.failed;
   for (std::size_t a = 0; a < in.n_owned; ++a)
-    for (std::int32_t k = list.offsets[a]; k < list.offsets[a + 1]; ++k)
-      if (failed[a] || failed[list.neighbours[k]]) {
-        active[k] = 0;
-        ++cut;
-      }
-  if (!in.visibility) return cut;
+    for (std::int32_t k = list.offsets[a]; k < list.offsets[a + 1]; ++k) {
+      active[k] = pair_sides(failed[a], failed[list.neighbours[k]], in.failed_carry_compression);
+      if (active[k] != kPairFull) ++reduced;
+    }
+  if (!in.visibility) return reduced;
 
   // The failed neighbours of every owned row, from the half list seen from both ends (complete for
-  // owned rows: each of their pairs is listed under one of the two).
+  // owned rows: each of their pairs is listed under one of the two). Only pairs of two intact
+  // particles can be hidden: a pair with a failed end already carries compression only.
   std::vector<std::vector<std::int32_t>> failed_near(in.n_owned);
   for (std::size_t a = 0; a < in.n_owned; ++a)
     for (std::int32_t k = list.offsets[a]; k < list.offsets[a + 1]; ++k) {
@@ -50,19 +58,19 @@ std::size_t compute_pair_activity(const PairActivityInput& in, std::vector<std::
   for (std::size_t a = 0; a < in.n_owned; ++a) {
     if (failed_near[a].empty()) continue;
     for (std::int32_t k = list.offsets[a]; k < list.offsets[a + 1]; ++k) {
-      if (!active[k]) continue;
       const std::int32_t c = list.neighbours[k];
+      if (failed[a] != Intact || failed[c] != Intact) continue;
       for (const std::int32_t b : failed_near[a]) {
         const double r = 0.5 * in.spacing[b];
         if (in_shadow(&x[3 * a], &x[3 * b], r, &x[3 * c]) || in_shadow(&x[3 * c], &x[3 * b], r, &x[3 * a])) {
-          active[k] = 0;
-          ++cut;
+          active[k] = kPairCut;
+          ++reduced;
           break;
         }
       }
     }
   }
-  return cut;
+  return reduced;
 }
 
 }  // namespace hvi::sph

@@ -2,8 +2,10 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 
 #include "hvi/sph/kernels.hpp"
+#include "hvi/sph/pair_activity.hpp"
 
 namespace hvi::sph {
 
@@ -58,7 +60,8 @@ void velocity_gradient_loop(const KinematicsInput& in, double* T, double* M) {
     double ta[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
     double ma[6] = {0, 0, 0, 0, 0, 0};
     for (std::int32_t k = offsets[a]; k < offsets[a + 1]; ++k) {
-      if (active && !active[k]) continue;
+      const std::uint8_t sides = active ? active[k] : kPairFull;
+      if (sides == kPairCut) continue;
       const std::int32_t b = nbr[k];
       const double dx = xa - x[3 * b], dy = ya - x[3 * b + 1], dz = za - x[3 * b + 2];
       const double hab = 0.5 * (ha + h[b]);
@@ -66,13 +69,15 @@ void velocity_gradient_loop(const KinematicsInput& in, double* T, double* M) {
       if (r2 >= reach * reach * hab * hab) continue;  // listed within the skin only
       const double f = kernel_gradient_factor<Kernel>(std::sqrt(r2), hab);
       const double gx = f * dx, gy = f * dy, gz = f * dz;  // grad_a W_ab
+      // A side whose stress does not act through the pair does not see the other particle.
+      const double sa = sides & kPairSideA ? 1.0 : 0.0, sb = sides & kPairSideB ? 1.0 : 0.0;
       const double ux = v[3 * b] - vxa, uy = v[3 * b + 1] - vya, uz = v[3 * b + 2] - vza;  // v_b - v_a
       const double o[9] = {ux * gx, ux * gy, ux * gz, uy * gx, uy * gy, uy * gz, uz * gx, uz * gy, uz * gz};
-      const double wb = corrected ? m[b] / rho[b] : m[b];
+      const double wb = sa * (corrected ? m[b] / rho[b] : m[b]), wab = sb * wa;
       double* tb = T + 9 * b;
       for (int c = 0; c < 9; ++c) {
         ta[c] += wb * o[c];
-        tb[c] += wa * o[c];
+        tb[c] += wab * o[c];
       }
       if constexpr (corrected) {
         // grad_a W_ab (x) (x_b - x_a) = -f d (x) d with d = x_a - x_b: symmetric, the same for b.
@@ -80,7 +85,7 @@ void velocity_gradient_loop(const KinematicsInput& in, double* T, double* M) {
         double* mb = M + 6 * b;
         for (int c = 0; c < 6; ++c) {
           ma[c] += wb * g[c];
-          mb[c] += wa * g[c];
+          mb[c] += wab * g[c];
         }
       }
     }
@@ -138,6 +143,7 @@ void force_loop(const ForceInput& in, const ForceOutput& out) {
   std::fill(out.heating_rate.begin(), out.heating_rate.end(), 0.0);
   std::fill(out.signal_rate.begin(), out.signal_rate.end(), 0.0);
   const double alpha = in.viscosity.alpha, beta = in.viscosity.beta, eps = in.viscosity.eps;
+  const double* limiter = in.viscosity_switch.empty() ? nullptr : in.viscosity_switch.data();
   constexpr double reach = Kernel::support;
   for (std::size_t a = 0; a < kin.n_owned; ++a) {
     const double xa = x[3 * a], ya = x[3 * a + 1], za = x[3 * a + 2];
@@ -147,7 +153,8 @@ void force_loop(const ForceInput& in, const ForceOutput& out) {
     double fa[3] = {0, 0, 0};
     double qa = 0.0, mua = signal[a];
     for (std::int32_t k = offsets[a]; k < offsets[a + 1]; ++k) {
-      if (active && !active[k]) continue;
+      const std::uint8_t sides = active ? active[k] : kPairFull;
+      if (sides == kPairCut) continue;
       const std::int32_t b = nbr[k];
       const double dx = xa - x[3 * b], dy = ya - x[3 * b + 1], dz = za - x[3 * b + 2];
       const double hab = 0.5 * (ha + h[b]);
@@ -156,6 +163,8 @@ void force_loop(const ForceInput& in, const ForceOutput& out) {
       const double f = kernel_gradient_factor<Kernel>(std::sqrt(r2), hab);
       const double gx = f * dx, gy = f * dy, gz = f * dz;
       const double* Pb = P + 9 * b;
+      // Only the stresses of the pair's active sides act (a failed particle's on its intact neighbour).
+      const double sa = sides & kPairSideA ? 1.0 : 0.0, sb = sides & kPairSideB ? 1.0 : 0.0;
 
       // Monaghan-Gingold viscosity (3.3.23-24) for approaching pairs. The thesis prints
       // c_ab = (c_a + c_b)^2 and drops the beta term; we use the standard mean sound speed and
@@ -167,6 +176,7 @@ void force_loop(const ForceInput& in, const ForceOutput& out) {
         const double mu = hab * vr / (r2 + eps * hab * hab);
         const double cab = 0.5 * (ca + c[b]);
         pi_ab = (-alpha * cab * mu + beta * mu * mu) * 2.0 / (rhoa + rho[b]);
+        if (limiter) pi_ab *= 0.5 * (limiter[a] + limiter[b]);
         mua = std::max(mua, -mu);
         signal[b] = std::max(signal[b], -mu);
       }
@@ -175,10 +185,11 @@ void force_loop(const ForceInput& in, const ForceOutput& out) {
       double R[9];
       double scale = 1.0;
       if constexpr (Form == PairForm::Fluid) {
+        // (Failed particles leave the fluid form's pairs: this difference has no one-sided half.)
         const double ra_rb = rhoa / rho[b], rb_ra = rho[b] / rhoa;
         for (int s = 0; s < 9; ++s) R[s] = Pb[s] * rb_ra - Pa[s] * ra_rb;
       } else {
-        for (int s = 0; s < 9; ++s) R[s] = Pa[s] + Pb[s];
+        for (int s = 0; s < 9; ++s) R[s] = sa * Pa[s] + sb * Pb[s];
         if constexpr (Form == PairForm::Corrected) scale = 1.0 / (rhoa * rho[b]);
       }
       const double tx = scale * (R[0] * gx + R[1] * gy + R[2] * gz);
@@ -211,6 +222,14 @@ void force_loop(const ForceInput& in, const ForceOutput& out) {
 PairForm pair_form(const deck::SphSettings& sph) {
   if (sph.formulation == deck::Formulation::Fluid) return PairForm::Fluid;
   return sph.gradient_correction ? PairForm::Corrected : PairForm::Plain;
+}
+
+double balsara_switch(const double* L, double sound_speed, double smoothing_length) {
+  const double div = std::abs(L[0] + L[4] + L[8]);
+  const double wx = L[7] - L[5], wy = L[2] - L[6], wz = L[3] - L[1];  // curl v, L_ij = dv_i/dx_j
+  const double curl = std::sqrt(wx * wx + wy * wy + wz * wz);
+  const double floor = 1e-4 * sound_speed / smoothing_length;
+  return div / (div + curl + floor);
 }
 
 double kernel_support(deck::KernelKind kernel) {

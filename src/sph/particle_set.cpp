@@ -55,6 +55,7 @@ ParticleSet::ParticleSet() {
   col.velocity_gradient = scratch("velocity_gradient", 9);  // L_ij = dv_i/dx_j, row-major
   col.heating_rate = scratch("heating_rate", 1);             // artificial-viscosity heating, W/kg
   col.signal_rate = scratch("signal_rate", 1);               // max_b mu_ab of 3.3.24, for the time step
+  col.viscosity_switch = scratch("viscosity_switch", 1);     // the Balsara factor f (particle_rates.hpp)
   col.position_at_build = scratch("position_at_build", 3);
   col.smoothing_length_at_build = scratch("smoothing_length_at_build", 1);
 }

@@ -9,6 +9,9 @@
 // One material: R / (R + T) < 2 % (the exact value is 0). Steel into aluminium: the reflection
 // coefficient of the stress, -sign(v_reflected) sqrt(R / (R + T)), within 10 % of
 // (Z2 - Z1) / (Z2 + Z1), Z = rho c_L with c_L^2 = (K + 4 G / 3) / rho (-0.466).
+// The viscosity runs without the Balsara switch: with it (the default) the pulse's own dispersive
+// tail, which stays in (70, 98.5) mm, is damped less and counts as reflection (2.6 % instead of
+// 0.5 % with one material), a measure of the SPH wave, not of the tie.
 // ranks: 1 2 3
 #include <gtest/gtest.h>
 
@@ -24,6 +27,8 @@ std::string deck(const std::string& fe_material) {
   std::string text = R"(
 [run]
 end_time = 8e-6
+[sph]
+viscosity = { switch = "none" }
 [[material]]
 name = "steel"
 include = "materials/steel_elastic.toml"

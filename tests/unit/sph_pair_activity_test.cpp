@@ -1,8 +1,11 @@
-// Failure in SPH (thesis 3.3.5): the pairs of a failed particle leave the interactions, and with the
-// truncated-cone visibility criterion (Fig. 3.9) so do pairs that look past it.
+// Failure in SPH (thesis 3.3.5): a failed particle's pairs act through its (compression-only) stress
+// alone; a particle removed in vacuum, and in the total-Lagrangian form any failed particle, leaves
+// the interactions; with the truncated-cone visibility criterion (Fig. 3.9) pairs of intact particles
+// that look past a failed one are cut.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <utility>
 
@@ -11,6 +14,10 @@
 
 namespace {
 
+using hvi::sph::kPairCut;
+using hvi::sph::kPairFull;
+using hvi::sph::kPairSideA;
+using hvi::sph::kPairSideB;
 using hvi::sph::NeighbourList;
 
 struct Cloud {
@@ -24,8 +31,10 @@ struct Cloud {
   }
 };
 
-// The active pairs as (lower id, higher id) sets.
-std::set<std::pair<int, int>> active_pairs(const Cloud& c, std::size_t n_owned, bool visibility) {
+// The flags of every pair with an owned end, keyed (lower id, higher id) and stated from the lower
+// id's side: kPairSideA means the lower id's stress acts.
+std::map<std::pair<int, int>, std::uint8_t> pair_flags(const Cloud& c, std::size_t n_owned, bool visibility,
+                                                       bool failed_carry_compression = true) {
   NeighbourList list;
   hvi::sph::build_neighbour_list(c.x, c.h, n_owned, 2.0, 0.3, list);
   hvi::sph::PairActivityInput in;
@@ -35,27 +44,56 @@ std::set<std::pair<int, int>> active_pairs(const Cloud& c, std::size_t n_owned, 
   in.n_owned = n_owned;
   in.list = &list;
   in.visibility = visibility;
+  in.failed_carry_compression = failed_carry_compression;
   std::vector<std::uint8_t> active;
   hvi::sph::compute_pair_activity(in, active);
-  std::set<std::pair<int, int>> pairs;
+  std::map<std::pair<int, int>, std::uint8_t> flags;
   for (std::size_t a = 0; a < n_owned; ++a)
-    for (std::int32_t k = list.offsets[a]; k < list.offsets[a + 1]; ++k)
-      if (active[k]) pairs.insert({std::min<int>(a, list.neighbours[k]), std::max<int>(a, list.neighbours[k])});
+    for (std::int32_t k = list.offsets[a]; k < list.offsets[a + 1]; ++k) {
+      const int b = list.neighbours[k];
+      const bool swapped = b < static_cast<int>(a);
+      std::uint8_t f = active[k];
+      if (swapped && (f == kPairSideA || f == kPairSideB)) f = f == kPairSideA ? kPairSideB : kPairSideA;
+      flags[{std::min<int>(a, b), std::max<int>(a, b)}] = f;
+    }
+  return flags;
+}
+
+// The interacting pairs (any flag but kPairCut) as (lower id, higher id) sets.
+std::set<std::pair<int, int>> active_pairs(const Cloud& c, std::size_t n_owned, bool visibility) {
+  std::set<std::pair<int, int>> pairs;
+  for (const auto& [pair, flag] : pair_flags(c, n_owned, visibility))
+    if (flag != kPairCut) pairs.insert(pair);
   return pairs;
 }
 
-TEST(SphPairActivity, FailedParticleLeavesAllItsPairs) {
+TEST(SphPairActivity, FailedParticleActsThroughItsOwnStressOnly) {
   Cloud c;
   for (int i = 0; i < 5; ++i) c.add(i, 0, 0);
-  c.failed[2] = 1;
-  const auto pairs = active_pairs(c, 5, false);
-  for (const auto& [a, b] : pairs) {
-    EXPECT_NE(a, 2);
-    EXPECT_NE(b, 2);
-  }
-  // Pairs across the failed particle remain without the visibility criterion: 1-3 is 2 apart.
-  EXPECT_TRUE(pairs.count({1, 3}));
-  EXPECT_TRUE(pairs.count({0, 1}));
+  c.failed[2] = hvi::sph::Failed;
+  c.failed[3] = hvi::sph::Failed;
+  const auto flags = pair_flags(c, 5, false);
+  EXPECT_EQ(flags.at({1, 2}), kPairSideB) << "intact 1 and failed 2: 2's stress acts, 1 does not see 2";
+  EXPECT_EQ(flags.at({2, 4}), kPairSideA) << "failed 2 and intact 4";
+  EXPECT_EQ(flags.at({2, 3}), kPairFull) << "two failed particles: both (compression-only) stresses";
+  EXPECT_EQ(flags.at({0, 1}), kPairFull);
+  EXPECT_EQ(flags.at({1, 3}), kPairSideB) << "across the failed particle, without the visibility criterion";
+}
+
+TEST(SphPairActivity, RemovedParticleAndTotalLagrangianFailureLeaveAllPairs) {
+  Cloud c;
+  for (int i = 0; i < 5; ++i) c.add(i, 0, 0);
+  c.failed[2] = hvi::sph::Removed;
+  for (const auto& [pair, flag] : pair_flags(c, 5, false))
+    if (pair.first == 2 || pair.second == 2) {
+      EXPECT_EQ(flag, kPairCut) << pair.first << "-" << pair.second;
+    }
+  EXPECT_EQ(pair_flags(c, 5, false).at({1, 3}), kPairFull);
+  c.failed[2] = hvi::sph::Failed;
+  for (const auto& [pair, flag] : pair_flags(c, 5, false, false))
+    if (pair.first == 2 || pair.second == 2) {
+      EXPECT_EQ(flag, kPairCut) << "bonds of a failed particle break: " << pair.first << "-" << pair.second;
+    }
 }
 
 TEST(SphPairActivity, VisibilityCutsPairsBehindAFailedParticleOnly) {
@@ -76,16 +114,17 @@ TEST(SphPairActivity, DecisionDoesNotDependOnWhoListsThePairOrWhatIsOwned) {
   Cloud c;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) c.add(0.9 * i + 0.05 * j, 0.9 * j, 0.1 * (i % 2));
-  c.failed[5] = 1;
-  c.failed[10] = 1;
-  const auto all = active_pairs(c, c.h.size(), true);
+  c.failed[5] = hvi::sph::Failed;
+  c.failed[10] = hvi::sph::Failed;
+  c.failed[15] = hvi::sph::Removed;
+  const auto all = pair_flags(c, c.h.size(), true);
   for (std::size_t n_owned = 1; n_owned < c.h.size(); ++n_owned) {
-    const auto part = active_pairs(c, n_owned, true);
-    for (const auto& pair : part) EXPECT_TRUE(all.count(pair)) << "owned " << n_owned;
-    // Every pair with an owned end that is active in the full decision is active here too.
-    for (const auto& [a, b] : all)
-      if (static_cast<std::size_t>(a) < n_owned) {
-        EXPECT_TRUE(part.count({a, b})) << "owned " << n_owned << " pair " << a << "-" << b;
+    // Every pair with an owned end has the flag of the full decision, whichever end lists it.
+    const auto part = pair_flags(c, n_owned, true);
+    for (const auto& [pair, flag] : part) EXPECT_EQ(all.at(pair), flag) << "owned " << n_owned;
+    for (const auto& [pair, flag] : all)
+      if (static_cast<std::size_t>(pair.first) < n_owned) {
+        EXPECT_TRUE(part.count(pair)) << "owned " << n_owned << " pair " << pair.first << "-" << pair.second;
       }
   }
 }

@@ -38,7 +38,7 @@ struct ParticleContactInput {
   std::span<const double> density;             // current rho (the overlap check's volumes m / rho)
   std::span<const std::int32_t> body;
   std::span<const std::int32_t> material;
-  std::span<const std::uint8_t> failed;        // a failed particle takes part in no contact
+  std::span<const std::uint8_t> failed;        // sph::ParticleFailure: a removed particle takes part in no contact
   std::span<const double> wave_modulus;        // per material: rho0 c^2
   std::span<const double> cap;                 // [n_total] cap_a (HUGE_VAL: none)
   std::size_t n_owned = 0;

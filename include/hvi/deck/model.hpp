@@ -48,10 +48,14 @@ enum class KernelKind { CubicSpline, WendlandC2, QuinticSpline };
 enum class Formulation { Symmetric, Fluid, TotalLagrangian };
 enum class SmoothingUpdate { Divergence, Density, Constant };
 
+// Which limiter scales the artificial viscosity down away from compression.
+enum class ViscositySwitch { None, Balsara };
+
 struct ArtificialViscosity {
   double alpha = 1.0;
   double beta = 2.0;
   double eps = 0.01;
+  ViscositySwitch limiter = ViscositySwitch::Balsara;
 };
 
 struct SphSettings {

@@ -179,6 +179,9 @@ class Simulation {
   // Throws NumericalError on every rank when any rank's update was not sound.
   void check_material_state(bool sound) const;
   void update_pair_activity();
+  // [sph] viscosity switch = "balsara": the factor of every owned particle from its L (particle_rates.hpp).
+  bool viscosity_switched() const;
+  void update_viscosity_switch();
   // The coupling phase (coupling.cpp): walls, then penalty contact of FE surface nodes and SPH
   // particles with FE segments (segment_contact.hpp). Fills the coupling forces and the
   // coupling's stiffest frequency.

@@ -33,7 +33,10 @@ class HaloPlan {
   const std::vector<std::int32_t>& ghost_owner() const { return ghost_owner_; }
 
   // Owner -> ghosts for the named columns (all started before any is completed).
-  void bcast(FieldTable& table, std::initializer_list<int> columns) const;
+  void bcast(FieldTable& table, std::initializer_list<int> columns) const {
+    bcast(table, std::span<const int>(columns.begin(), columns.size()));
+  }
+  void bcast(FieldTable& table, std::span<const int> columns) const;
   // Ghosts -> owner, summed, for the named float64 columns.
   void reduce_sum(FieldTable& table, std::initializer_list<int> columns) const;
 

@@ -37,8 +37,9 @@ struct KinematicsInput {
   std::span<const double> density;   // [n_total] (ghost densities are used by the corrected form)
   std::size_t n_owned = 0;
   const NeighbourList* list = nullptr;
-  // One flag per listed pair (pair_activity.hpp): 0 skips the pair (a failed particle, a pair hidden
-  // behind one). Empty: every listed pair interacts.
+  // One kPair* per listed pair (pair_activity.hpp): which particles' stresses act through it, and so
+  // whose velocity gradient sees the other (kPairCut: none, no viscosity either). Empty: every listed
+  // pair is kPairFull.
   std::span<const std::uint8_t> pair_active;
 };
 
@@ -61,6 +62,9 @@ struct ForceInput {
   std::span<const double> sound_speed;
   std::span<const double> pair_stress;     // [9 n_total]
   deck::ArtificialViscosity viscosity;
+  // [n_total] the viscosity switch f of every row (balsara_switch); the pair's viscosity is scaled by
+  // (f_a + f_b) / 2. Empty: no switch (f = 1).
+  std::span<const double> viscosity_switch;
 };
 
 struct ForceOutput {
@@ -70,6 +74,14 @@ struct ForceOutput {
 };
 
 void calc_forces_for_particles(deck::KernelKind kernel, PairForm form, const ForceInput& in, const ForceOutput& out);
+
+// Balsara's switch (J. Comput. Phys. 121 (1995) 357; as OpenRadioss's SPH), for the viscosity of
+// a particle with velocity gradient L, sound speed c and smoothing length h:
+//   f = |div v| / (|div v| + |curl v| + 1e-4 c / h),
+// about 1 in compression (a shock, the foot of an impact) and small where the flow is a shear or a
+// rotation, in which the Monaghan-Gingold term (it acts on every approaching pair) would otherwise
+// add a viscous stress of order alpha rho c h |grad v| that the material does not have.
+double balsara_switch(const double* L, double sound_speed, double smoothing_length);
 
 // Kernel support in units of h.
 double kernel_support(deck::KernelKind kernel);

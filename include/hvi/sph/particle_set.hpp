@@ -28,7 +28,7 @@ struct ParticleColumns {
   // to the nearest particle of a body it is in penalty contact with (contact/particle_contact.hpp).
   int pair_contact_cap;
   // Per-step scratch
-  int sound_speed, gradient_correction, pair_stress, acceleration, deformation_gradient, reference_density, velocity_gradient, heating_rate, signal_rate;
+  int sound_speed, gradient_correction, pair_stress, acceleration, deformation_gradient, reference_density, velocity_gradient, heating_rate, signal_rate, viscosity_switch;
   int position_at_build, smoothing_length_at_build;
 };
 
