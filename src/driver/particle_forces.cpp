@@ -76,10 +76,18 @@ bool Simulation::viscosity_switched() const {
 
 void Simulation::update_viscosity_switch() {
   if (!viscosity_switched()) return;
+  // Solids only: in a fluid (explosion products, gases) and in failed material, which carries
+  // pressure alone, the viscosity keeps its full strength. Products jetting along the ring of
+  // decks/ring_2x1.toml blew up at 25 us with the switch on them (energy error +28 %).
   sph::ParticleSet& p = particles_;
   const auto L = p.f64(p.col.velocity_gradient), c = p.f64(p.col.sound_speed), h = p.f64(p.col.smoothing_length);
+  const auto material = p.i32(p.col.material);
+  const auto failed = p.u8(p.col.failed);
   auto f = p.f64(p.col.viscosity_switch);
-  for (std::size_t i = 0; i < p.n_owned; ++i) f[i] = sph::balsara_switch(&L[9 * i], c[i], h[i]);
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    f[i] = materials_[material[i]].has_strength() && failed[i] == sph::Intact
+               ? sph::balsara_switch(&L[9 * i], c[i], h[i])
+               : 1.0;
 }
 
 void Simulation::update_pair_activity() {

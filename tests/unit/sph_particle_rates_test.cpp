@@ -63,7 +63,7 @@ struct BlockRates {
       hvi::sph::calc_pair_stress(form, &s[6 * a], p[a], block.density[a], &B[6 * a], &pair_stress[9 * a]);
   }
   void forces(PairForm form) {
-    hvi::sph::ForceInput in{kinematics(), sound_speed, pair_stress, viscosity};
+    hvi::sph::ForceInput in{kinematics(), sound_speed, pair_stress, viscosity, {}};
     hvi::sph::calc_forces_for_particles(KernelKind::CubicSpline, form, in, {acceleration, heating, signal});
   }
   Eigen::Matrix3d gradient_of(std::size_t a) const {
@@ -347,6 +347,20 @@ TEST(SphParticleRates, ChainKeepsTheGradientAlongItExact) {
   EXPECT_NEAR(L[9 * middle + 0], 250.0, 1e-9);   // L_xx
   EXPECT_NEAR(L[9 * middle + 3], -40.0, 1e-9);   // L_yx
   for (int c : {1, 2, 4, 5, 7, 8}) EXPECT_EQ(L[9 * middle + c], 0.0) << c;  // nothing across the chain
+}
+
+TEST(SphViscositySwitch, BalsaraFactorIsOneInCompressionAndSmallInShearAndRotation) {
+  // c/h = 1e7 /s: the floor 1e-4 c/h is 1e3 /s, against rates of 1e5 /s.
+  const double c = 5000.0, h = 5e-4;
+  const double compression[9] = {-1e5, 0, 0, 0, -1e5, 0, 0, 0, -1e5};  // div -3e5, curl 0
+  EXPECT_NEAR(hvi::sph::balsara_switch(compression, c, h), 3e5 / (3e5 + 1e3), 1e-12);
+  const double simple_shear[9] = {0, 1e5, 0, 0, 0, 0, 0, 0, 0};  // dv_x/dy: div 0, |curl| 1e5
+  EXPECT_EQ(hvi::sph::balsara_switch(simple_shear, c, h), 0.0);
+  const double spin[9] = {0, -1e5, 0, 1e5, 0, 0, 0, 0, 0};  // rigid rotation about z
+  EXPECT_EQ(hvi::sph::balsara_switch(spin, c, h), 0.0);
+  // A planar shock with a shear of the same rate: div = curl, f = 1/2 (less the floor).
+  const double sheared_shock[9] = {-1e5, 1e5, 0, 0, 0, 0, 0, 0, 0};
+  EXPECT_NEAR(hvi::sph::balsara_switch(sheared_shock, c, h), 1e5 / (2e5 + 1e3), 1e-12);
 }
 
 }  // namespace

@@ -80,7 +80,8 @@ void calc_forces_for_particles(deck::KernelKind kernel, PairForm form, const For
 //   f = |div v| / (|div v| + |curl v| + 1e-4 c / h),
 // about 1 in compression (a shock, the foot of an impact) and small where the flow is a shear or a
 // rotation, in which the Monaghan-Gingold term (it acts on every approaching pair) would otherwise
-// add a viscous stress of order alpha rho c h |grad v| that the material does not have.
+// add a viscous stress of order alpha rho c h |grad v| that the material does not have. The driver
+// applies it to intact solids only (Simulation::update_viscosity_switch).
 double balsara_switch(const double* L, double sound_speed, double smoothing_length);
 
 // Kernel support in units of h.
