@@ -50,9 +50,7 @@ void Simulation::compute_forces_for_particles() {
   }
   {
     ScopedPhase phase(Phase::HaloExchange);
-    std::vector<int> columns = {col.density, col.smoothing_length, col.pair_stress, col.sound_speed, col.failed};
-    if (viscosity_switched()) columns.push_back(col.viscosity_switch);
-    decomposition_.halo().bcast(p.table, columns);
+    bcast_material_state();
   }
   update_pair_activity();  // particles that failed in this update leave the force loop already
 
@@ -68,6 +66,14 @@ void Simulation::compute_forces_for_particles() {
     sph::calc_forces_for_particles(model_.sph.kernel, form, forces,
                                    {p.f64(col.acceleration), p.f64(col.heating_rate), p.f64(col.signal_rate)});
   }
+}
+
+void Simulation::bcast_material_state() {
+  sph::ParticleSet& p = particles_;
+  const sph::ParticleColumns& col = p.col;
+  std::vector<int> columns = {col.density, col.smoothing_length, col.pair_stress, col.sound_speed, col.failed};
+  if (viscosity_switched()) columns.push_back(col.viscosity_switch);
+  decomposition_.halo().bcast(p.table, columns);
 }
 
 bool Simulation::viscosity_switched() const {

@@ -90,9 +90,7 @@ void Simulation::compute_forces_total_lagrangian() {
   }
   {
     ScopedPhase phase(Phase::HaloExchange);
-    std::vector<int> columns = {col.density, col.smoothing_length, col.pair_stress, col.sound_speed, col.failed};
-    if (viscosity_switched()) columns.push_back(col.viscosity_switch);
-    decomposition_.halo().bcast(p.table, columns);
+    bcast_material_state();
   }
   update_pair_activity();
   reference.pair_active = pair_active_;

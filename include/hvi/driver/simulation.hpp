@@ -182,6 +182,8 @@ class Simulation {
   // [sph] viscosity switch = "balsara": the factor of every owned particle from its L (particle_rates.hpp).
   bool viscosity_switched() const;
   void update_viscosity_switch();
+  // The ghosts' copy of what the material update wrote and the force loop reads (both SPH forms).
+  void bcast_material_state();
   // The coupling phase (coupling.cpp): walls, then penalty contact of FE surface nodes and SPH
   // particles with FE segments (segment_contact.hpp). Fills the coupling forces and the
   // coupling's stiffest frequency.
