@@ -33,6 +33,7 @@ struct BlockRates {
   std::vector<double> velocity, L, B, scratch;
   std::vector<double> sound_speed, pair_stress, acceleration, heating, signal;
   ArtificialViscosity viscosity{0.0, 0.0, 0.01};
+  std::vector<double> switch_factor;  // the viscosity switch f per particle; empty: none
 
   BlockRates() : block(hvi::test::make_lattice_block(kN, kDx, kH, kRho)) {
     const std::size_t n = block.size();
@@ -63,7 +64,7 @@ struct BlockRates {
       hvi::sph::calc_pair_stress(form, &s[6 * a], p[a], block.density[a], &B[6 * a], &pair_stress[9 * a]);
   }
   void forces(PairForm form) {
-    hvi::sph::ForceInput in{kinematics(), sound_speed, pair_stress, viscosity, {}};
+    hvi::sph::ForceInput in{kinematics(), sound_speed, pair_stress, viscosity, switch_factor};
     hvi::sph::calc_forces_for_particles(KernelKind::CubicSpline, form, in, {acceleration, heating, signal});
   }
   Eigen::Matrix3d gradient_of(std::size_t a) const {
@@ -347,6 +348,29 @@ TEST(SphParticleRates, ChainKeepsTheGradientAlongItExact) {
   EXPECT_NEAR(L[9 * middle + 0], 250.0, 1e-9);   // L_xx
   EXPECT_NEAR(L[9 * middle + 3], -40.0, 1e-9);   // L_yx
   for (int c : {1, 2, 4, 5, 7, 8}) EXPECT_EQ(L[9 * middle + c], 0.0) << c;  // nothing across the chain
+}
+
+TEST(SphViscositySwitch, ForceLoopScalesEachPairsViscosityByTheMeanFactor) {
+  // Viscosity alone (no stress): with f = 1/2 on every particle each pair's viscosity, and so every
+  // acceleration and heating rate, is half the unswitched one; with f = 0 there is none.
+  BlockRates plain;
+  plain.viscosity = {1.0, 2.0, 0.01};
+  randomise(plain, 7u);
+  plain.velocity_gradient(PairForm::Corrected);
+  BlockRates half = plain, none = plain;
+  plain.forces(PairForm::Corrected);
+  half.switch_factor.assign(half.size(), 0.5);
+  half.forces(PairForm::Corrected);
+  none.switch_factor.assign(none.size(), 0.0);
+  none.forces(PairForm::Corrected);
+  double largest = 0.0;
+  for (std::size_t k = 0; k < 3 * plain.size(); ++k) {
+    largest = std::max(largest, std::abs(plain.acceleration[k]));
+    EXPECT_NEAR(half.acceleration[k], 0.5 * plain.acceleration[k], 1e-12 * std::abs(plain.acceleration[k]) + 1e-300);
+    EXPECT_EQ(none.acceleration[k], 0.0);
+  }
+  EXPECT_GT(largest, 0.0) << "the random velocities must bring pairs together";
+  for (std::size_t a = 0; a < plain.size(); ++a) EXPECT_NEAR(half.heating[a], 0.5 * plain.heating[a], 1e-12 * plain.heating[a]);
 }
 
 TEST(SphViscositySwitch, BalsaraFactorIsOneInCompressionAndSmallInShearAndRotation) {
