@@ -28,8 +28,18 @@ WallResult calc_wall_forces_for_particles(const std::vector<deck::Wall>& walls, 
       const double d = (x[0] - p[0]) * nrm[0] + (x[1] - p[1]) * nrm[1] + (x[2] - p[2]) * nrm[2];
       const double s = in.spacing[i];
       const double delta = in.contact_radius[i] - d;
-      if (delta <= 0.0) continue;
       const double k = wall.penalty * in.wave_modulus[in.material[i]] * s;
+      if (delta <= 0.0) {
+        // A particle that can reach the wall within the longest next step (its speed towards it
+        // unchanged) already sets the spring's step. Arriving at the longer free-flight step, it
+        // would penetrate deeper before the force starts; the energy of that penetration is an
+        // error (docs/measurements.md "Energy at contact onset").
+        const double* v = &in.velocity[3 * i];
+        const double approach = -(v[0] * nrm[0] + v[1] * nrm[1] + v[2] * nrm[2]);
+        if (approach * in.next_step > -delta)
+          result.stiffest_frequency = std::max(result.stiffest_frequency, std::sqrt(k / in.mass[i]));
+        continue;
+      }
       const double fn = k * delta;
       result.contact_energy += 0.5 * k * delta * delta;
       result.normal_force[w] += fn;

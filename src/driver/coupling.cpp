@@ -30,7 +30,7 @@ void Simulation::couple() {
   coupling_force_.assign(3 * particles_.n_owned, 0.0);
   calc_wall_forces();
   if (fem_ && !model_.walls.empty())
-    add_wall_result(wall_, fem_->calc_wall_forces(wave_modulus_, longest_kick()));
+    add_wall_result(wall_, fem_->calc_wall_forces(wave_modulus_, longest_kick(), step_bound(clock_.dt_prev, clock_.dt)));
   if (!particle_pairs_.empty()) calc_particle_contact_forces();
   if (contact_) calc_segment_contact_forces();
   if (ties_) transfer_tie_loads();
@@ -129,6 +129,7 @@ void Simulation::calc_wall_forces() {
   in.wave_modulus = wave_modulus_;
   in.n = p.n_owned;
   in.dt_kick = longest_kick();
+  in.next_step = step_bound(clock_.dt_prev, clock_.dt);
   wall_ = contact::calc_wall_forces_for_particles(model_.walls, in, wall_force_);
 }
 

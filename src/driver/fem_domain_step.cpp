@@ -42,7 +42,8 @@ void FemDomain::compute_element_forces(double dt_prev, double time) {
   hourglass_work_ = result.hourglass_work;
 }
 
-contact::WallResult FemDomain::calc_wall_forces(std::span<const double> wave_modulus, double dt_kick) {
+contact::WallResult FemDomain::calc_wall_forces(std::span<const double> wave_modulus, double dt_kick,
+                                                 double next_step) {
   const fem::NodeColumns& col = nodes_.col;
   const std::size_t n = nodes_.n_owned;
   const auto body = nodes_.i32(col.body);
@@ -58,6 +59,7 @@ contact::WallResult FemDomain::calc_wall_forces(std::span<const double> wave_mod
   in.wave_modulus = wave_modulus;
   in.n = n;
   in.dt_kick = dt_kick;
+  in.next_step = next_step;
   wall_force_.assign(3 * n, 0.0);
   return contact::calc_wall_forces_for_particles(model_.walls, in, wall_force_);
 }

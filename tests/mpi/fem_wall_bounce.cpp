@@ -1,6 +1,7 @@
 // An elastic FE block bouncing off a rigid wall: its nodes touch the wall through the penalty force
 // of the particles (contact radius 0). Total energy (penalty energy as contact energy) stays within
-// 1 %, and the block leaves the wall moving away from it with most of its kinetic energy.
+// 1 %, and the block leaves the wall moving away from it with most of its kinetic energy. A fast bar
+// arriving from a gap loses no more energy at the onset of contact than the spring's step allows.
 // ranks: 1 2
 #include <gtest/gtest.h>
 
@@ -54,6 +55,48 @@ TEST(FemWallBounce, BlockReboundsAndConservesEnergy) {
   EXPECT_GT(t.momentum[2], 0.5 * 50.0 * t.mass);  // rebounded
   EXPECT_GT(t.kinetic, 0.5 * ke0);
   EXPECT_EQ(t.contact, 0.0);  // off the wall again
+}
+
+// A 4 x 4 x 20 mm steel bar of 1 mm elements arrives at 200 m/s from 0.1 mm above the wall. Its
+// 25 face nodes start to penetrate between two steps; the energy error of a penalty wall is the
+// energy of the penetration that happens before the force acts, so it grows with the step the nodes
+// arrive at. The nodes about to touch set the spring's step one step ahead (walls.hpp): measured
+// worst error 9.2e-4 of the kinetic energy; arriving at the free-flight step (1e-7 s instead of
+// 3.5e-8 s) 5.4e-3. The bound 2e-3 is a regression band from those runs (docs/measurements.md
+// "Energy at contact onset").
+TEST(FemWallBounce, FastBarArrivingFromAGapKeepsItsEnergyAtContactOnset) {
+  const std::string dir = hvi::test::scratch_dir("fem_wall_onset_np" + std::to_string(hvi::test::comm_size()));
+  const hvi::deck::Model model = hvi::test::parse_deck_text(dir, "bar.toml", R"(
+[run]
+end_time = 12e-6
+[[material]]
+name = "steel"
+include = "materials/steel_elastic.toml"
+[[body]]
+name = "bar"
+material = "steel"
+method = "fem"
+spacing = 1e-3
+shape = { kind = "box", min = [-2e-3, -2e-3, 0.1e-3], max = [2e-3, 2e-3, 20.1e-3] }
+velocity = [0, 0, -200]
+[[wall]]
+point = [0, 0, 0]
+normal = [0, 0, 1]
+)");
+  hvi::driver::Simulation sim(model, MPI_COMM_WORLD);
+  double worst = 0.0, peak_force = 0.0;
+  while (sim.clock().time < model.run.end_time * (1.0 - 1e-12)) {
+    sim.compute_forces();
+    sim.kick(false);
+    worst = std::max(worst, std::abs(sim.totals().energy_error));
+    peak_force = std::max(peak_force, sim.totals().wall_force[0]);
+    sim.drift();
+  }
+  if (hvi::test::comm_rank() == 0)
+    std::printf("FE bar at 200 m/s on %d ranks: worst energy error %.2e, peak wall force %.3e N\n",
+                hvi::test::comm_size(), worst, peak_force);
+  EXPECT_GT(peak_force, 1e5);  // it did hit: rho c v A = 7850 * 5900 * 200 * 16e-6 = 1.5e5 N
+  EXPECT_LT(worst, 2e-3);
 }
 
 }  // namespace

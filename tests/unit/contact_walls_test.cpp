@@ -2,7 +2,8 @@
 // k = penalty * rho0 c^2 * spacing and delta = contact radius - distance, its energy 1/2 k delta^2,
 // nothing without penetration, Coulomb friction against the tangential velocity capped by mu f_n and
 // by what stops the particle in one step, several walls acting together, and the contact radius
-// (s/2, or the initial distance to a wall when that is smaller).
+// (s/2, or the initial distance to a wall when that is smaller), and the spring's time step set
+// by particles about to touch.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -100,6 +101,29 @@ TEST(ContactWalls, NoForceWithoutPenetration) {
   p.x[2] -= 1e-9;
   calc_wall_forces_for_particles({floor_wall(0.125, 1.0, 0.5)}, p.input(), force);
   EXPECT_GT(force[2], 0.0);
+}
+
+// A particle clear of the wall but close enough to reach it within the longest next step already
+// sets the spring's time step (it would otherwise arrive at the free-flight step and penetrate
+// deeper before the force starts); one that would not reach it, or moves away, does not.
+TEST(ContactWalls, ParticleReachingTheWallWithinTheNextStepSetsTheSpringStep) {
+  Particles p;
+  // Radius 1 mm, centre 1.1 mm above the floor: 0.1 mm clear. At 200 m/s it covers 0.1 mm in 5e-7 s.
+  p.add({0.0, 0.0, 0.1 + 1.1e-3}, {0, 0, -200}, 0.0628, 0.002);
+  WallInput in = p.input();
+  const double k = 7.85e8;  // as in PenaltyForceAlongTheNormal
+  std::vector<double> force(3, 0.0);
+  in.next_step = 6e-7;
+  auto r = calc_wall_forces_for_particles({floor_wall(0.1, 2.0)}, in, force);
+  EXPECT_EQ(force[2], 0.0);
+  EXPECT_EQ(r.contact_energy, 0.0);
+  EXPECT_NEAR(r.stiffest_frequency, std::sqrt(k / 0.0628), 1e-6 * r.stiffest_frequency);
+  in.next_step = 4e-7;  // does not get there
+  EXPECT_EQ(calc_wall_forces_for_particles({floor_wall(0.1, 2.0)}, in, force).stiffest_frequency, 0.0);
+  p.v[2] = 200.0;  // moving away
+  in = p.input();
+  in.next_step = 6e-7;
+  EXPECT_EQ(calc_wall_forces_for_particles({floor_wall(0.1, 2.0)}, in, force).stiffest_frequency, 0.0);
 }
 
 // Friction with mu = 0.3 on the floor; the particle slides with v_t = (3, 4, 0) m/s (|v_t| = 5) and

@@ -26,12 +26,14 @@ struct WallInput {
   std::span<const double> wave_modulus;    // per material: rho0 c^2 at the reference state
   std::size_t n = 0;
   double dt_kick = 0.0;                    // the velocity update's time step (dt^n)
+  double next_step = 0.0;                  // the longest the next step can be (s)
 };
 
 struct WallResult {
   double contact_energy = 0.0;             // penalty energy stored at t^n
   double friction_power = 0.0;             // sum f_t . v (W), for the external work
-  double stiffest_frequency = 0.0;         // max sqrt(k/m) of the particles in contact (for the time step)
+  double stiffest_frequency = 0.0;         // max sqrt(k/m) of the particles in contact or reaching it
+                                           // within next_step (for the time step)
   std::vector<double> normal_force;        // per wall, total |f_n| (N)
 };
 

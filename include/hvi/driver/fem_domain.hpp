@@ -99,7 +99,7 @@ class FemDomain {
   // The [[wall]] penalty forces on the owned nodes (contact/walls.hpp, with each node as a particle
   // of its body's spacing and contact radius 0: a node touches a wall when it crosses it, so a body
   // meshed against a wall starts in contact without force). They act in the next kick.
-  contact::WallResult calc_wall_forces(std::span<const double> wave_modulus, double dt_kick);
+  contact::WallResult calc_wall_forces(std::span<const double> wave_modulus, double dt_kick, double next_step);
   // The owned nodes as a point set of the integrator (point_integrator.hpp): lumped mass, element
   // force, wall and coupling forces, constraints; v^n goes to velocity_at_step().
   PointSet node_points();
