@@ -65,6 +65,9 @@ const std::vector<Option<SmoothingUpdate>> kSmoothingUpdates = {{"divergence", S
                                                                 {"density", SmoothingUpdate::Density},
                                                                 {"constant", SmoothingUpdate::Constant}};
 
+const std::vector<Option<EnergyUpdate>> kEnergyUpdates = {{"material", EnergyUpdate::Material},
+                                                          {"compatible", EnergyUpdate::Compatible}};
+
 const std::vector<Option<ViscositySwitch>> kViscositySwitches = {{"none", ViscositySwitch::None},
                                                                  {"balsara", ViscositySwitch::Balsara}};
 
@@ -82,13 +85,19 @@ ArtificialViscosity parse_viscosity(const TableReader& viscosity) {
 
 SphSettings parse_sph(const TableReader& sph) {
   sph.reject_unknown_keys({"kernel", "formulation", "h_factor", "h_update", "viscosity", "skin", "h_range",
-                           "gradient_correction", "failure_visibility", "vacuum_density_ratio"});
+                           "gradient_correction", "failure_visibility", "vacuum_density_ratio", "energy"});
   SphSettings settings;
   settings.kernel = sph.optional_choice("kernel", kKernels).value_or(settings.kernel);
   settings.formulation = sph.optional_choice("formulation", kFormulations).value_or(settings.formulation);
   settings.h_factor = sph.optional_number("h_factor", Range::closed(1.0, 3.0)).value_or(settings.h_factor);
   settings.h_update = sph.optional_choice("h_update", kSmoothingUpdates).value_or(settings.h_update);
   if (auto viscosity = sph.optional_table("viscosity")) settings.viscosity = parse_viscosity(*viscosity);
+  settings.energy = sph.optional_choice("energy", kEnergyUpdates).value_or(settings.energy);
+  // The pair work is written for the symmetric pair forces (equal and opposite); the fluid form's are
+  // not, and the total-Lagrangian form has its own force loop.
+  if (settings.energy == EnergyUpdate::Compatible && settings.formulation != Formulation::Symmetric)
+    sph.fail("energy", "'compatible' needs formulation = \"symmetric\" (the pair work is that of equal and "
+                       "opposite pair forces)");
   settings.skin = sph.optional_number("skin", Range::left_open(0, 1)).value_or(settings.skin);
   settings.gradient_correction = sph.optional_bool("gradient_correction").value_or(settings.gradient_correction);
   settings.failure_visibility = sph.optional_bool("failure_visibility").value_or(settings.failure_visibility);

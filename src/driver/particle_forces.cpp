@@ -61,10 +61,14 @@ void Simulation::compute_forces_for_particles() {
   forces.pair_stress = p.f64(col.pair_stress);
   forces.viscosity = model_.sph.viscosity;
   if (viscosity_switched()) forces.viscosity_switch = p.f64(col.viscosity_switch);
+  sph::ForceOutput out{p.f64(col.acceleration), p.f64(col.heating_rate), p.f64(col.signal_rate)};
+  if (compatible_energy()) {
+    pair_viscosity_.resize(list_.neighbours.size());
+    out.pair_viscosity = pair_viscosity_;
+  }
   {
     ScopedPhase phase(Phase::Forces);
-    sph::calc_forces_for_particles(model_.sph.kernel, form, forces,
-                                   {p.f64(col.acceleration), p.f64(col.heating_rate), p.f64(col.signal_rate)});
+    sph::calc_forces_for_particles(model_.sph.kernel, form, forces, out);
   }
 }
 
@@ -138,7 +142,8 @@ bool Simulation::update_material_of_particle(std::size_t i, const double* L, dou
   st.damage = {damage[i], plastic_work[i], critical_work[i]};
   st.burn_fraction = burn[i];
   st.failed = failed[i] != sph::Intact;
-  const material::PointContext context{clock_.time, p.f64(col.lighting_time)[i], p.f64(col.spacing)[i]};
+  const material::PointContext context{clock_.time, p.f64(col.lighting_time)[i], p.f64(col.spacing)[i],
+                                       compatible_energy()};
   c[i] = material::update_material_point(materials_[p.i32(col.material)[i]], L, clock_.dt_prev, rho_new, context, st);
   rho[i] = st.density;
   e[i] = st.internal_energy;

@@ -251,7 +251,7 @@ void Simulation::kick(bool final) {
   if (ties_) sums.ties_released = static_cast<double>(ties_->released());
   sums.wall_energy = wall_.contact_energy;
   sums.wall_friction_power = wall_.friction_power;
-  kick_points(particle_points(), first, second, final, sums);
+  kick_particles(first, second, final, sums);
   if (fem_) {
     kick_points(fem_->node_points(), first, second, final, sums);
     fem_->add_element_sums(sums);

@@ -139,6 +139,8 @@ void force_loop(const ForceInput& in, const ForceOutput& out) {
   double* acc = out.acceleration.data();
   double* heat = out.heating_rate.data();
   double* signal = out.signal_rate.data();
+  double* pair_viscosity = out.pair_viscosity.empty() ? nullptr : out.pair_viscosity.data();
+  if (pair_viscosity) std::fill(out.pair_viscosity.begin(), out.pair_viscosity.end(), 0.0);
   std::fill(out.acceleration.begin(), out.acceleration.end(), 0.0);
   std::fill(out.heating_rate.begin(), out.heating_rate.end(), 0.0);
   std::fill(out.signal_rate.begin(), out.signal_rate.end(), 0.0);
@@ -179,6 +181,7 @@ void force_loop(const ForceInput& in, const ForceOutput& out) {
         if (limiter) pi_ab *= 0.5 * (limiter[a] + limiter[b]);
         mua = std::max(mua, -mu);
         signal[b] = std::max(signal[b], -mu);
+        if (pair_viscosity) pair_viscosity[k] = pi_ab;
       }
 
       // Stress pair term t (acting on a with +, on b with - for the symmetric forms, + for fluid).

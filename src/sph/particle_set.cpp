@@ -56,6 +56,7 @@ ParticleSet::ParticleSet() {
   col.heating_rate = scratch("heating_rate", 1);             // artificial-viscosity heating, W/kg
   col.signal_rate = scratch("signal_rate", 1);               // max_b mu_ab of 3.3.24, for the time step
   col.viscosity_switch = scratch("viscosity_switch", 1);     // the Balsara factor f (particle_rates.hpp)
+  col.kick_velocity = scratch("kick_velocity", 6);           // the half kicks' mean velocities (pair_work.hpp)
   col.position_at_build = scratch("position_at_build", 3);
   col.smoothing_length_at_build = scratch("smoothing_length_at_build", 1);
 }

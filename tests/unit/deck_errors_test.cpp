@@ -382,6 +382,12 @@ TEST(DeckErrors, HRangeMustBracketOne) {
                     {"deck.toml", 4, 11, "sph.h_range", "0 < min_ratio <= 1 <= max_ratio"});
 }
 
+TEST(DeckErrors, CompatibleEnergyNeedsTheSymmetricForm) {
+  expect_deck_error(valid_deck_with(3, "[sph]\nformulation = \"fluid\"\nenergy = \"compatible\""),
+                    {"deck.toml", 5, 10, "sph.energy", "needs formulation = \"symmetric\""});
+  expect_deck_error(valid_deck_with(3, "[sph]\nenergy = \"exact\""), {"deck.toml", 4, 10, "sph.energy", "compatible"});
+}
+
 TEST(DeckErrors, MaterialArrayWrittenAsTable) {
   expect_deck_error(
       "[run]\nend_time = 1\n[material]\nname = \"x\"\n",

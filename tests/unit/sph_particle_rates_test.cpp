@@ -388,3 +388,113 @@ TEST(SphViscositySwitch, BalsaraFactorIsOneInCompressionAndSmallInShearAndRotati
 }
 
 }  // namespace
+
+#include "hvi/sph/pair_activity.hpp"
+#include "hvi/sph/pair_work.hpp"
+
+namespace {
+
+// The compatible energy (pair_work.hpp): over a half kick of length tau at mean velocities vbar, the
+// pair work the particles take is minus the power of their pair forces at vbar, tau sum_a m_a a_a .
+// vbar_a, for any vbar and any pair activity; at vbar = the force loop's velocity each particle's
+// share is its own stress power sigma_a : L_a / rho_a plus its viscous heating.
+struct KickWork {
+  std::vector<double> kick_velocity, first, second;
+};
+KickWork pair_work(BlockRates& rates, PairForm form, const std::vector<double>& viscosity,
+                   const std::vector<std::uint8_t>& active, double tau1, double tau2, unsigned seed) {
+  const std::size_t n = rates.size();
+  KickWork w;
+  w.kick_velocity.resize(6 * n);
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (auto& v : w.kick_velocity) v = 40.0 * u(gen);
+  w.first.assign(n, 0.0);
+  w.second.assign(n, 0.0);
+  hvi::sph::PairWorkInput in;
+  in.kinematics = rates.kinematics();
+  in.kinematics.pair_active = active;
+  in.pair_stress = rates.pair_stress;
+  in.pair_viscosity = viscosity;
+  in.kick_velocity = w.kick_velocity;
+  hvi::sph::calc_pair_work_for_particles(KernelKind::CubicSpline, form, in, tau1, tau2, {w.first, w.second});
+  return w;
+}
+
+TEST(SphPairWork, IsMinusThePairForcesPowerAtTheKickVelocities) {
+  for (const PairForm form : {PairForm::Plain, PairForm::Corrected})
+    for (const bool one_sided : {false, true}) {
+      BlockRates rates;
+      rates.viscosity = {1.0, 2.0, 0.01};
+      const RandomState state = randomise(rates, 23u);
+      std::vector<std::uint8_t> active;
+      if (one_sided) {
+        // Every third pair acts through one side only, every seventh not at all (failed particles).
+        for (std::size_t k = 0; k < rates.list.neighbours.size(); ++k)
+          active.push_back(k % 7 == 0 ? hvi::sph::kPairCut
+                                      : k % 3 == 0 ? hvi::sph::kPairSideA
+                                                   : k % 3 == 1 ? hvi::sph::kPairSideB : hvi::sph::kPairFull);
+      }
+      hvi::sph::KinematicsInput kin = rates.kinematics();
+      kin.pair_active = active;
+      hvi::sph::calc_velocity_gradient_for_particles(KernelKind::CubicSpline, form, kin, {rates.L, rates.B, rates.scratch});
+      rates.set_stress(form, state.s, state.p);
+      std::vector<double> viscosity(rates.list.neighbours.size());
+      hvi::sph::ForceInput in{kin, rates.sound_speed, rates.pair_stress, rates.viscosity, {}};
+      hvi::sph::ForceOutput out{rates.acceleration, rates.heating, rates.signal, viscosity};
+      hvi::sph::calc_forces_for_particles(KernelKind::CubicSpline, form, in, out);
+      const double tau1 = 3e-8, tau2 = 5e-8;
+      const KickWork w = pair_work(rates, form, viscosity, active, tau1, tau2, 31u);
+      double work1 = 0.0, work2 = 0.0, power1 = 0.0, power2 = 0.0, scale = 0.0;
+      for (std::size_t a = 0; a < rates.size(); ++a) {
+        const double m = rates.block.mass[a];
+        work1 += m * w.first[a];
+        work2 += m * w.second[a];
+        for (int c = 0; c < 3; ++c) {
+          power1 += m * rates.acceleration[3 * a + c] * w.kick_velocity[6 * a + c];
+          power2 += m * rates.acceleration[3 * a + c] * w.kick_velocity[6 * a + 3 + c];
+          scale += std::abs(m * rates.acceleration[3 * a + c]) * 40.0 * (tau1 + tau2);
+        }
+      }
+      ASSERT_GT(std::abs(power1 * tau1), 1e-3 * scale);
+      EXPECT_LT(std::abs(work1 + tau1 * power1), 1e-12 * scale) << "form " << int(form) << " one-sided " << one_sided;
+      EXPECT_LT(std::abs(work2 + tau2 * power2), 1e-12 * scale) << "form " << int(form) << " one-sided " << one_sided;
+    }
+}
+
+TEST(SphPairWork, EachParticleTakesItsStressPowerAndViscousHeatingAtTheForceLoopsVelocity) {
+  for (const PairForm form : {PairForm::Plain, PairForm::Corrected}) {
+    BlockRates rates;
+    rates.viscosity = {1.0, 2.0, 0.01};
+    const RandomState state = randomise(rates, 29u);
+    rates.velocity_gradient(form);
+    rates.set_stress(form, state.s, state.p);
+    std::vector<double> viscosity(rates.list.neighbours.size());
+    hvi::sph::ForceInput in{rates.kinematics(), rates.sound_speed, rates.pair_stress, rates.viscosity, {}};
+    hvi::sph::calc_forces_for_particles(KernelKind::CubicSpline, form, in,
+                                        {rates.acceleration, rates.heating, rates.signal, viscosity});
+    KickWork w = pair_work(rates, form, viscosity, {}, 1.0, 1.0, 1u);
+    // Both halves at the force loop's velocity.
+    for (std::size_t a = 0; a < rates.size(); ++a)
+      for (int c = 0; c < 3; ++c) w.kick_velocity[6 * a + c] = w.kick_velocity[6 * a + 3 + c] = rates.velocity[3 * a + c];
+    hvi::sph::PairWorkInput pin;
+    pin.kinematics = rates.kinematics();
+    pin.pair_stress = rates.pair_stress;
+    pin.pair_viscosity = viscosity;
+    pin.kick_velocity = w.kick_velocity;
+    const double tau = 4e-8;
+    hvi::sph::calc_pair_work_for_particles(KernelKind::CubicSpline, form, pin, tau, tau, {w.first, w.second});
+    double worst = 0.0, largest = 0.0;
+    for (std::size_t a = 0; a < rates.size(); ++a) {
+      const double stress_power =
+          (full_stress(&state.s[6 * a], state.p[a]).cwiseProduct(rates.gradient_of(a))).sum() / rates.block.density[a];
+      const double expected = tau * (stress_power + rates.heating[a]);
+      worst = std::max({worst, std::abs(w.first[a] - expected), std::abs(w.second[a] - expected)});
+      largest = std::max(largest, std::abs(expected));
+    }
+    ASSERT_GT(largest, 0.0);
+    EXPECT_LT(worst, 1e-10 * largest) << "form " << int(form);
+  }
+}
+
+}  // namespace

@@ -47,6 +47,10 @@ struct CheckpointSettings {
 enum class KernelKind { CubicSpline, WendlandC2, QuinticSpline };
 enum class Formulation { Symmetric, Fluid, TotalLagrangian };
 enum class SmoothingUpdate { Divergence, Density, Constant };
+// How the particles' internal energy advances (docs/deck.md [sph] energy): by each point's own stress
+// power sigma : D / rho in the material update, or by the work of the pair forces at the velocities
+// of the kick (sph/pair_work.hpp), which keeps kinetic plus internal energy to round-off.
+enum class EnergyUpdate { Material, Compatible };
 
 // Which limiter scales the artificial viscosity down away from compression.
 enum class ViscositySwitch { None, Balsara };
@@ -63,6 +67,7 @@ struct SphSettings {
   Formulation formulation = Formulation::Symmetric;
   double h_factor = 1.3;                 // h = h_factor * particle spacing at the start
   SmoothingUpdate h_update = SmoothingUpdate::Divergence;
+  EnergyUpdate energy = EnergyUpdate::Material;
   ArtificialViscosity viscosity;
   // Kernel gradient correction (Randles-Libersky normalisation, thesis 3.3.3 (i)) in the symmetric
   // formulation: linear velocity fields give exact strain rates, also at free surfaces.

@@ -203,6 +203,10 @@ class Simulation {
   double longest_kick() const { return 0.5 * (clock_.dt_prev + step_bound(clock_.dt_prev, clock_.dt)); }
   // The point sets of the integrator (point_integrator.hpp).
   PointSet particle_points();
+  // The particles' kick; with [sph] energy = "compatible" their internal energy then takes the work
+  // of the pair forces at the kick's velocities (compatible_energy.cpp, sph/pair_work.hpp).
+  void kick_particles(double first, double second, bool final, StepSums& sums);
+  bool compatible_energy() const { return model_.sph.energy == deck::EnergyUpdate::Compatible; }
   // The energy floor of the error's scale (EnergyLedger::scale) and the energy prescribed
   // velocities will give (both from the initial model).
   void find_energy_scales();
@@ -265,6 +269,8 @@ class Simulation {
   std::vector<double> velocity_at_step_;
   std::vector<double> gradient_scratch_;
   std::vector<std::uint8_t> pair_active_;  // empty while no particle nearby has failed
+  std::vector<double> pair_viscosity_;      // compatible energy: Pi_ab of each listed pair at t^n
+  std::vector<double> pair_work_;           // compatible energy: [2 n_total] J/kg of the two half kicks
   std::vector<double> zero_stress_;         // total-Lagrangian viscosity pass: no stress
 };
 

@@ -25,6 +25,9 @@ struct PointContext {
   double time = 0.0;              // t^n, the end of the step
   double lighting_time = HUGE_VAL;// explosives: when the detonation front reaches the point
   double spacing = 0.0;           // the point's size: the width of the programmed-burn front
+  // The internal energy is advanced elsewhere (SPH's compatible update, sph/pair_work.hpp): the
+  // update leaves it as it is and takes the pressure from it.
+  bool energy_from_pairs = false;
 };
 
 // Advances `state` over dt with velocity gradient L (row-major L_ij = dv_i/dx_j, taken at the
@@ -33,7 +36,8 @@ struct PointContext {
 //    radial return onto C_D q(eps_p, rate, T) (C_D: damage coupling, 2.3.27);
 //  - energy: de = (1/rho_mid) s_mid : D dt - p_mid d(1/rho), trapezoidal in s and p, solved in closed
 //    form for p^{n+1} because p = F (A(rho) + B(rho) e) (see eos.hpp; F the burn fraction of an
-//    explosive, 1 otherwise) — the LS-DYNA update;
+//    explosive, 1 otherwise) — the LS-DYNA update; with context.energy_from_pairs, e stays and
+//    p = F (A + B e) at the new density;
 //  - temperature: T += taylor_quinney * (plastic work) / specific_heat (4.1.4);
 //  - damage accumulation and failure (damage.hpp); a failed point keeps no deviator and no tension.
 // Returns the new longitudinal sound speed sqrt(c_bulk^2 + 4 G_eff/(3 rho)).

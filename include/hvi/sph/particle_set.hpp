@@ -29,6 +29,7 @@ struct ParticleColumns {
   int pair_contact_cap;
   // Per-step scratch
   int sound_speed, gradient_correction, pair_stress, acceleration, deformation_gradient, reference_density, velocity_gradient, heating_rate, signal_rate, viscosity_switch;
+  int kick_velocity;  // compatible energy: mean velocity over each half kick (driver/compatible_energy.cpp)
   int position_at_build, smoothing_length_at_build;
 };
 
