@@ -2,7 +2,8 @@
 // another rank count, to 1e-12"): hvi run to step 2N, against hvi run to step N followed by a
 // restart from its final checkpoint to step 2N, on all ranks and on rank 0 alone (other rank count),
 // and a first half on rank 0 alone restarted on all ranks. The final field outputs are compared by
-// particle id. The deck changes max_steps on restart, as [run] may.
+// particle id. The deck changes max_steps on restart, as [run] may. Both SPH energy updates: the
+// compatible one carries nothing but the internal energy across a restart.
 // ranks: 1 2
 #include <gtest/gtest.h>
 
@@ -19,6 +20,8 @@ end_time = 1.0
 interval = 1e-7
 [checkpoint]
 keep = 5
+[sph]
+energy = "ENERGY"
 [[material]]
 name = "copper"
 include = "materials/copper_linear_hardening.toml"
@@ -51,11 +54,16 @@ void expect_same(const std::string& a, const std::string& b) {
   std::printf("%s vs %s: position %.2e velocity %.2e\n", a.c_str(), b.c_str(), dx, dv);
 }
 
-TEST(DriverRestart, RestartedRunsMatchUninterruptedOne) {
+class DriverRestart : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(DriverRestart, RestartedRunsMatchUninterruptedOne) {
   const int size = hvi::test::comm_size();
-  const std::string dir = hvi::test::scratch_dir("driver_restart_np" + std::to_string(size));
+  const std::string energy = GetParam();
+  const std::string dir = hvi::test::scratch_dir("driver_restart_" + energy + "_np" + std::to_string(size));
   const std::string deck = dir + "/bar.toml";
-  hvi::test::write_text_file(deck, kDeck);
+  std::string text = kDeck;
+  text.replace(text.find("ENERGY"), 6, energy);
+  hvi::test::write_text_file(deck, text);
 
   hvi::test::run_deck(MPI_COMM_WORLD, deck, dir + "/straight", 2 * kHalf);
   hvi::test::run_deck(MPI_COMM_WORLD, deck, dir + "/split", kHalf);
@@ -84,5 +92,7 @@ TEST(DriverRestart, RestartedRunsMatchUninterruptedOne) {
   }
   MPI_Barrier(MPI_COMM_WORLD);
 }
+
+INSTANTIATE_TEST_SUITE_P(EnergyUpdates, DriverRestart, ::testing::Values("material", "compatible"));
 
 }  // namespace
