@@ -2,10 +2,11 @@
 // particles with h = 1.2 dx (cubic spline, about 57 neighbours each) hits a rigid wall at 50 m/s.
 // After a warm-up the time loop runs a fixed number of steps; the result is particle-steps per
 // second per core. Run on 1 and 2 ranks (scripts/bench.sh) to get the parallel efficiency:
-//   mpirun -n 1 build/tests/bench/sph_block_bench [steps] [edge] [speed]
-//   mpirun -n 2 build/tests/bench/sph_block_bench [steps] [edge] [speed]
+//   mpirun -n 1 build/tests/bench/sph_block_bench [steps] [edge] [speed] [energy]
+//   mpirun -n 2 build/tests/bench/sph_block_bench [steps] [edge] [speed] [energy]
 // (speed in m/s, default 50; at 1000 m/s the neighbour lists are rebuilt every few steps, which
-// measures the cost of rebuilds, migration and halo plans too.)
+// measures the cost of rebuilds, migration and halo plans too; energy "material" (default) or
+// "compatible", the [sph] energy update.)
 // Add -log_view for PETSc's per-phase profile.
 #include <mpi.h>
 #include <petscsys.h>
@@ -19,9 +20,10 @@
 
 namespace {
 
-hvi::deck::Model block_model(int edge, double speed) {
+hvi::deck::Model block_model(int edge, double speed, bool compatible) {
   hvi::deck::Model model;
   model.run.end_time = 1.0;
+  if (compatible) model.sph.energy = hvi::deck::EnergyUpdate::Compatible;
   model.sph.h_factor = 1.2;
   hvi::deck::Material steel;
   steel.name = "steel";
@@ -55,12 +57,13 @@ int main(int argc, char** argv) {
   const int steps = argc > 1 ? std::atoi(argv[1]) : 60;
   const int edge = argc > 2 ? std::atoi(argv[2]) : 48;
   const double speed = argc > 3 ? std::atof(argv[3]) : 50.0;
+  const bool compatible = argc > 4 && std::string(argv[4]) == "compatible";
   PetscInitialize(&argc, &argv, nullptr, nullptr);
   int rank = 0, size = 1;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
   {
-    hvi::driver::Simulation sim(block_model(edge, speed), PETSC_COMM_WORLD);
+    hvi::driver::Simulation sim(block_model(edge, speed, compatible), PETSC_COMM_WORLD);
     const auto step = [&]() {
       sim.compute_forces();
       sim.kick(false);
@@ -78,9 +81,9 @@ int main(int argc, char** argv) {
     MPI_Reduce(&pairs_local, &pairs, 1, MPI_LONG_LONG, MPI_SUM, 0, PETSC_COMM_WORLD);
     if (rank == 0) {
       const double rate = n * steps / seconds;
-      std::printf("sph_block_bench: %d ranks, %.0f particles, %.1f listed neighbours per particle, %d steps in %.3f s, "
+      std::printf("sph_block_bench (%s energy): %d ranks, %.0f particles, %.1f listed neighbours per particle, %d steps in %.3f s, "
                   "%lld neighbour-list rebuilds\n",
-                  size, n, 2.0 * static_cast<double>(pairs) / n, steps, seconds,
+                  compatible ? "compatible" : "material", size, n, 2.0 * static_cast<double>(pairs) / n, steps, seconds,
                   static_cast<long long>(sim.neighbour_rebuilds() - rebuilds_before));
       std::printf("particle-steps/s: %.4g total, %.4g per core\n", rate, rate / size);
     }

@@ -30,18 +30,27 @@ point = [0, 0, 0]
 normal = [0, 0, 1]
 )";
 
+// Runs the model to its end time; the worst energy error and the peak wall force on the way.
+struct Watched {
+  double worst = 0.0, peak_force = 0.0;
+};
+Watched run_to_end(hvi::driver::Simulation& sim, double end_time) {
+  Watched w;
+  while (sim.clock().time < end_time * (1.0 - 1e-12)) {
+    sim.compute_forces();
+    sim.kick(false);
+    w.worst = std::max(w.worst, std::abs(sim.totals().energy_error));
+    w.peak_force = std::max(w.peak_force, sim.totals().wall_force[0]);
+    sim.drift();
+  }
+  return w;
+}
+
 TEST(FemWallBounce, BlockReboundsAndConservesEnergy) {
   const std::string dir = hvi::test::scratch_dir("fem_wall_bounce_np" + std::to_string(hvi::test::comm_size()));
   const hvi::deck::Model model = hvi::test::parse_deck_text(dir, "block.toml", kDeck);
   hvi::driver::Simulation sim(model, MPI_COMM_WORLD);
-  double worst = 0.0, peak_force = 0.0;
-  while (sim.clock().time < model.run.end_time * (1.0 - 1e-12)) {
-    sim.compute_forces();
-    sim.kick(false);
-    worst = std::max(worst, std::abs(sim.totals().energy_error));
-    peak_force = std::max(peak_force, sim.totals().wall_force[0]);
-    sim.drift();
-  }
+  const auto [worst, peak_force] = run_to_end(sim, model.run.end_time);
   sim.compute_forces();
   sim.kick(true);
   const hvi::driver::Totals& t = sim.totals();
@@ -61,7 +70,7 @@ TEST(FemWallBounce, BlockReboundsAndConservesEnergy) {
 // 25 face nodes start to penetrate between two steps; the energy error of a penalty wall is the
 // energy of the penetration that happens before the force acts, so it grows with the step the nodes
 // arrive at. The nodes about to touch set the spring's step one step ahead (walls.hpp): measured
-// worst error 9.2e-4 of the kinetic energy; arriving at the free-flight step (1e-7 s instead of
+// worst error 1.0e-3 of the kinetic energy over these 12 us; arriving at the free-flight step (1e-7 s instead of
 // 3.5e-8 s) 5.4e-3. The bound 2e-3 is a regression band from those runs (docs/measurements.md
 // "Energy at contact onset").
 TEST(FemWallBounce, FastBarArrivingFromAGapKeepsItsEnergyAtContactOnset) {
@@ -84,14 +93,7 @@ point = [0, 0, 0]
 normal = [0, 0, 1]
 )");
   hvi::driver::Simulation sim(model, MPI_COMM_WORLD);
-  double worst = 0.0, peak_force = 0.0;
-  while (sim.clock().time < model.run.end_time * (1.0 - 1e-12)) {
-    sim.compute_forces();
-    sim.kick(false);
-    worst = std::max(worst, std::abs(sim.totals().energy_error));
-    peak_force = std::max(peak_force, sim.totals().wall_force[0]);
-    sim.drift();
-  }
+  const auto [worst, peak_force] = run_to_end(sim, model.run.end_time);
   if (hvi::test::comm_rank() == 0)
     std::printf("FE bar at 200 m/s on %d ranks: worst energy error %.2e, peak wall force %.3e N\n",
                 hvi::test::comm_size(), worst, peak_force);
