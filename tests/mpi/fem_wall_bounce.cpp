@@ -70,9 +70,9 @@ TEST(FemWallBounce, BlockReboundsAndConservesEnergy) {
 // 25 face nodes start to penetrate between two steps; the energy error of a penalty wall is the
 // energy of the penetration that happens before the force acts, so it grows with the step the nodes
 // arrive at. The nodes about to touch set the spring's step one step ahead (walls.hpp): measured
-// worst error 1.0e-3 of the kinetic energy over these 12 us; arriving at the free-flight step (1e-7 s instead of
-// 3.5e-8 s) 5.4e-3. The bound 2e-3 is a regression band from those runs (docs/measurements.md
-// "Energy at contact onset").
+// worst error 1.0e-3 of the kinetic energy over these 12 us; arriving at the free-flight step
+// (1e-7 s instead of 3.5e-8 s) 5.4e-3. The bound 2e-3 is a regression band from those runs
+// (docs/measurements.md "Energy at contact onset").
 TEST(FemWallBounce, FastBarArrivingFromAGapKeepsItsEnergyAtContactOnset) {
   const std::string dir = hvi::test::scratch_dir("fem_wall_onset_np" + std::to_string(hvi::test::comm_size()));
   const hvi::deck::Model model = hvi::test::parse_deck_text(dir, "bar.toml", R"(
