@@ -8,7 +8,9 @@ namespace hvi::driver {
 
 void Simulation::kick_particles(double first, double second, bool final, StepSums& sums) {
   PointSet points = particle_points();
-  if (!compatible_energy() || particles_.n_owned + particles_.n_ghost() == 0) {
+  // Every rank takes the same branch (the halo exchange below is collective), also one that owns
+  // no particle.
+  if (!compatible_energy() || !particles_present_) {
     kick_points(points, first, second, final, sums);
     return;
   }
