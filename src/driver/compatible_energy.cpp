@@ -37,19 +37,19 @@ void Simulation::kick_particles(double first, double second, bool final, StepSum
   sph::PairWorkInput in;
   in.kinematics.position = p.f64(col.position);
   in.kinematics.mass = p.f64(col.mass);
-  in.kinematics.smoothing_length = p.f64(col.smoothing_length);
   in.kinematics.density = p.f64(col.density);
   in.kinematics.n_owned = n;
   in.kinematics.list = &list_;
   in.kinematics.pair_active = pair_active_;
   in.pair_stress = p.f64(col.pair_stress);
-  in.pair_viscosity = pair_viscosity_;
+  const std::size_t pairs = list_.neighbours.size();
+  in.pair_viscosity = std::span<const double>(pair_viscosity_.data(), pairs);
+  in.pair_gradient = std::span<const double>(pair_viscosity_.data() + pairs, pairs);
   in.kick_velocity = kv;
   const std::size_t rows = p.n_total();
   pair_work_.resize(2 * rows);
   const std::span<double> work_first(pair_work_.data(), rows), work_second(pair_work_.data() + rows, rows);
-  sph::calc_pair_work_for_particles(model_.sph.kernel, sph::pair_form(model_.sph), in, first, second,
-                                    {work_first, work_second});
+  sph::calc_pair_work_for_particles(sph::pair_form(model_.sph), in, first, second, {work_first, work_second});
 
   const auto mass = p.f64(col.mass);
   const auto body = p.i32(col.body);

@@ -140,7 +140,9 @@ void force_loop(const ForceInput& in, const ForceOutput& out) {
   double* heat = out.heating_rate.data();
   double* signal = out.signal_rate.data();
   double* pair_viscosity = out.pair_viscosity.empty() ? nullptr : out.pair_viscosity.data();
+  double* pair_gradient = out.pair_gradient.empty() ? nullptr : out.pair_gradient.data();
   if (pair_viscosity) std::fill(out.pair_viscosity.begin(), out.pair_viscosity.end(), 0.0);
+  if (pair_gradient) std::fill(out.pair_gradient.begin(), out.pair_gradient.end(), 0.0);
   std::fill(out.acceleration.begin(), out.acceleration.end(), 0.0);
   std::fill(out.heating_rate.begin(), out.heating_rate.end(), 0.0);
   std::fill(out.signal_rate.begin(), out.signal_rate.end(), 0.0);
@@ -164,6 +166,7 @@ void force_loop(const ForceInput& in, const ForceOutput& out) {
       if (r2 >= reach * reach * hab * hab) continue;  // listed within the skin only
       const double f = kernel_gradient_factor<Kernel>(std::sqrt(r2), hab);
       const double gx = f * dx, gy = f * dy, gz = f * dz;
+      if (pair_gradient) pair_gradient[k] = f;
       const double* Pb = P + 9 * b;
       // Only the stresses of the pair's active sides act (a failed particle's on its intact neighbour).
       const double sa = sides & kPairSideA ? 1.0 : 0.0, sb = sides & kPairSideB ? 1.0 : 0.0;

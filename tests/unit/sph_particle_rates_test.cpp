@@ -402,7 +402,8 @@ struct KickWork {
   std::vector<double> kick_velocity, first, second;
 };
 KickWork pair_work(BlockRates& rates, PairForm form, const std::vector<double>& viscosity,
-                   const std::vector<std::uint8_t>& active, double tau1, double tau2, unsigned seed) {
+                   const std::vector<double>& gradient, const std::vector<std::uint8_t>& active, double tau1,
+                   double tau2, unsigned seed) {
   const std::size_t n = rates.size();
   KickWork w;
   w.kick_velocity.resize(6 * n);
@@ -416,8 +417,9 @@ KickWork pair_work(BlockRates& rates, PairForm form, const std::vector<double>& 
   in.kinematics.pair_active = active;
   in.pair_stress = rates.pair_stress;
   in.pair_viscosity = viscosity;
+  in.pair_gradient = gradient;
   in.kick_velocity = w.kick_velocity;
-  hvi::sph::calc_pair_work_for_particles(KernelKind::CubicSpline, form, in, tau1, tau2, {w.first, w.second});
+  hvi::sph::calc_pair_work_for_particles(form, in, tau1, tau2, {w.first, w.second});
   return w;
 }
 
@@ -439,12 +441,12 @@ TEST(SphPairWork, IsMinusThePairForcesPowerAtTheKickVelocities) {
       kin.pair_active = active;
       hvi::sph::calc_velocity_gradient_for_particles(KernelKind::CubicSpline, form, kin, {rates.L, rates.B, rates.scratch});
       rates.set_stress(form, state.s, state.p);
-      std::vector<double> viscosity(rates.list.neighbours.size());
+      std::vector<double> viscosity(rates.list.neighbours.size()), gradient(viscosity.size());
       hvi::sph::ForceInput in{kin, rates.sound_speed, rates.pair_stress, rates.viscosity, {}};
-      hvi::sph::ForceOutput out{rates.acceleration, rates.heating, rates.signal, viscosity};
+      hvi::sph::ForceOutput out{rates.acceleration, rates.heating, rates.signal, viscosity, gradient};
       hvi::sph::calc_forces_for_particles(KernelKind::CubicSpline, form, in, out);
       const double tau1 = 3e-8, tau2 = 5e-8;
-      const KickWork w = pair_work(rates, form, viscosity, active, tau1, tau2, 31u);
+      const KickWork w = pair_work(rates, form, viscosity, gradient, active, tau1, tau2, 31u);
       double work1 = 0.0, work2 = 0.0, power1 = 0.0, power2 = 0.0, scale = 0.0;
       for (std::size_t a = 0; a < rates.size(); ++a) {
         const double m = rates.block.mass[a];
@@ -469,11 +471,11 @@ TEST(SphPairWork, EachParticleTakesItsStressPowerAndViscousHeatingAtTheForceLoop
     const RandomState state = randomise(rates, 29u);
     rates.velocity_gradient(form);
     rates.set_stress(form, state.s, state.p);
-    std::vector<double> viscosity(rates.list.neighbours.size());
+    std::vector<double> viscosity(rates.list.neighbours.size()), gradient(viscosity.size());
     hvi::sph::ForceInput in{rates.kinematics(), rates.sound_speed, rates.pair_stress, rates.viscosity, {}};
     hvi::sph::calc_forces_for_particles(KernelKind::CubicSpline, form, in,
-                                        {rates.acceleration, rates.heating, rates.signal, viscosity});
-    KickWork w = pair_work(rates, form, viscosity, {}, 1.0, 1.0, 1u);
+                                        {rates.acceleration, rates.heating, rates.signal, viscosity, gradient});
+    KickWork w = pair_work(rates, form, viscosity, gradient, {}, 1.0, 1.0, 1u);
     // Both halves at the force loop's velocity.
     for (std::size_t a = 0; a < rates.size(); ++a)
       for (int c = 0; c < 3; ++c) w.kick_velocity[6 * a + c] = w.kick_velocity[6 * a + 3 + c] = rates.velocity[3 * a + c];
@@ -481,9 +483,10 @@ TEST(SphPairWork, EachParticleTakesItsStressPowerAndViscousHeatingAtTheForceLoop
     pin.kinematics = rates.kinematics();
     pin.pair_stress = rates.pair_stress;
     pin.pair_viscosity = viscosity;
+    pin.pair_gradient = gradient;
     pin.kick_velocity = w.kick_velocity;
     const double tau = 4e-8;
-    hvi::sph::calc_pair_work_for_particles(KernelKind::CubicSpline, form, pin, tau, tau, {w.first, w.second});
+    hvi::sph::calc_pair_work_for_particles(form, pin, tau, tau, {w.first, w.second});
     double worst = 0.0, largest = 0.0;
     for (std::size_t a = 0; a < rates.size(); ++a) {
       const double stress_power =

@@ -269,7 +269,7 @@ class Simulation {
   std::vector<double> velocity_at_step_;
   std::vector<double> gradient_scratch_;
   std::vector<std::uint8_t> pair_active_;  // empty while no particle nearby has failed
-  std::vector<double> pair_viscosity_;      // compatible energy: Pi_ab of each listed pair at t^n
+  std::vector<double> pair_viscosity_;      // compatible energy: Pi_ab, then f of grad W, per listed pair at t^n
   std::vector<double> pair_work_;           // compatible energy: [2 n_total] J/kg of the two half kicks
   std::vector<double> zero_stress_;         // total-Lagrangian viscosity pass: no stress
 };

@@ -23,9 +23,10 @@
 namespace hvi::sph {
 
 struct PairWorkInput {
-  KinematicsInput kinematics;              // as in the force pass (its velocity is not used)
+  KinematicsInput kinematics;              // as in the force pass (its velocity, h and kernel are not used)
   std::span<const double> pair_stress;     // [9 n_total] as in the force pass
   std::span<const double> pair_viscosity;  // [listed pairs] Pi_ab of the force pass
+  std::span<const double> pair_gradient;   // [listed pairs] its kernel gradient factor f (0: no pair)
   // [6 n_total] per row: the mean velocity over the first half kick (v^{n-1/2} to v^n), then over the
   // second (v^n to v^{n+1/2}); ghosts too.
   std::span<const double> kick_velocity;
@@ -37,7 +38,7 @@ struct PairWorkOutput {
 };
 
 // first, second: the two half kicks' lengths (s). Only the symmetric forms (Plain, Corrected).
-void calc_pair_work_for_particles(deck::KernelKind kernel, PairForm form, const PairWorkInput& in, double first,
-                                  double second, const PairWorkOutput& out);
+void calc_pair_work_for_particles(PairForm form, const PairWorkInput& in, double first, double second,
+                                  const PairWorkOutput& out);
 
 }  // namespace hvi::sph

@@ -71,9 +71,11 @@ struct ForceOutput {
   std::span<double> acceleration;  // [3 n_total]; rows >= n_owned are scratch
   std::span<double> heating_rate;  // [n_total]; de/dt from the artificial viscosity
   std::span<double> signal_rate;   // [n_total]; max_b |mu_ab| of approaching pairs (3.3.24)
-  // [listed pairs] Pi_ab of each pair as it acted (0 where it did not), for the pair work
+  // [listed pairs] Pi_ab of each pair as it acted (0 where it did not), and the factor f of its
+  // kernel gradient grad_a W_ab = f (x_a - x_b) (0 where the pair did not act), for the pair work
   // (pair_work.hpp). Empty: not wanted.
   std::span<double> pair_viscosity = {};
+  std::span<double> pair_gradient = {};
 };
 
 void calc_forces_for_particles(deck::KernelKind kernel, PairForm form, const ForceInput& in, const ForceOutput& out);
