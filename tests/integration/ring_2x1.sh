@@ -4,16 +4,17 @@
 # particles; about 30 s on 2 ranks), run to 100 us. The material issue asks that the ring
 # detonates, expands and breaks into fragments, with the fastest fragment compared against the
 # Gurney estimate and the thesis's measurements. Checked from fragments_000020.csv (100 us):
-#   - it broke: at least 5 fragments of at least 1 g (measured 10, 1.2-10.7 g), and none holds
+#   - it broke: at least 5 fragments of at least 1 g (measured 13, 3.9-16.0 g), and none holds
 #     more than a quarter of the 213 g ring;
 #   - the fastest fragment lies in the thesis's measured band, 400-1100 m/s (Fig. 6.4), and below
 #     the Gurney estimate for an infinitely long cylinder of this wall, 1090 m/s (the ring is short:
-#     the products vent at its ends); measured 561 m/s;
+#     the products vent at its ends); measured 509 m/s;
 #   - the fragments fly outwards: the velocity of each fragment of at least 1 g within 10 degrees of
-#     the radial direction of its centre of mass (measured within 8; debris of a few particles
+#     the radial direction of its centre of mass (measured within 7; debris of a few particles
 #     from the ring's ends vents with the products and leaves the plane by up to 17 degrees);
-#   - the energy error stays below 3 % (measured 2.1 %: the first-order error of the detonation at
-#     this coarse spacing).
+#   - the energy error stays at round-off, below 1e-9: the deck's compatible energy update
+#     ([sph] energy) books the work of the detonation's pair forces exactly (measured 1.3e-14; the
+#     material update's first-order error was 2.1 % at this coarse spacing).
 # Usage (tests/CMakeLists.txt): bash ring_2x1.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
 set -u
 HVI=${1:?usage: ring_2x1.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC}
@@ -57,6 +58,6 @@ for f in (f for f in fragments if float(f["mass"]) >= 1e-3):
     worst = max(worst, math.degrees(math.acos(max(-1.0, min(1.0, radial / math.sqrt(vx * vx + vy * vy + vz * vz))))))
 check(worst < 10.0, f"every fragment of 1 g or more flies within {worst:.1f} degrees of its radial direction (< 10)")
 error = max(abs(float(r["energy_error"])) for r in history)
-check(error < 0.03, f"energy error at most {error:.2e} (< 3e-2)")
+check(error < 1e-9, f"energy error at most {error:.2e} (< 1e-9)")
 sys.exit(1 if failures else 0)
 PYTHON
