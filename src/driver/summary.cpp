@@ -100,8 +100,8 @@ void describe_time_step(const deck::Model& model, const Simulation& sim, bool el
                                                             : "elements";
   log_info("time step limits at t = 0: " + limits + "; the " + controller + " control");
   log_info(format("first step %.3e s; at the t = 0 limit %.3e s, about %.0f steps to end_time %.3e s "
-                  "(the step follows the state: SPH runs in decks/ took 1.0-1.1 times this, FE impacts 1.5-3.7, "
-                  "a blast 0.26; docs/deck.md)",
+                  "(the step follows the state: SPH runs in decks/ took 1.0-1.2 times this, 4.5 where the "
+                  "material fails, FE impacts 1.5-3.7, a blast 0.26; docs/deck.md)",
                   sim.clock().dt, controlling, std::ceil(model.run.end_time / controlling), model.run.end_time));
 }
 
@@ -195,6 +195,11 @@ void print_model_summary(const deck::Model& model, const Simulation& sim) {
                   "kinetic energy %.6e J",
                   total[0], elements, total[1], total[2], total[3], total[4], total[5]));
   describe_time_step(model, sim, elements > 0.0, total[0] > 0.0);
+  if (total[0] > 0.0)
+    log_info(std::string("SPH energy update: ") +
+             (model.sph.energy == deck::EnergyUpdate::Compatible
+                  ? "compatible (the work of the pair forces; exact books without walls and ties)"
+                  : "material (each particle's stress power; first order in dt in shocks)"));
   for (const deck::HybridPlate& hybrid : model.hybrids)
     log_info(format("  hybrid plate %s: SPH core %s (radius %g m through the plate) tied to FE ring %s (plate_with_hole)",
                     hybrid.name.c_str(), model.bodies[hybrid.core].name.c_str(),

@@ -5,8 +5,9 @@
 // so that its principal Hugoniot is Us = c0 + s1 up = 4684.5 m/s (thesis 2.4.2-2.4.12). The flyer is
 // thick enough that the release from its rear face has not reached the target by the end (4 us).
 // The shocked material's specific internal energy is up^2 / 2 = 125 kJ/kg (the Rankine-Hugoniot
-// energy jump from rest), within the SPH shock's own error (below). Both energy updates ([sph] energy): the material update's books gain
-// 4.6e-3 of the impact energy (first order in dt); the compatible update keeps them to round-off.
+// energy jump from rest), within the SPH shock's own error (below). Both energy updates ([sph]
+// energy): the material update's books gain 4.6e-3 of the impact energy (first order in dt); the
+// compatible update keeps them to round-off.
 // ranks: 1 2
 #include <gtest/gtest.h>
 
