@@ -1,6 +1,5 @@
 // Simulation: the particles' kick, and with [sph] energy = "compatible" their internal energy from
-// the work of the pair forces over the kick (sph/pair_work.hpp; docs/design.md "Energy").
-#include "hvi/core/timers.hpp"
+// the work of the pair forces over the kick (sph/pair_work.hpp; docs/design.md "The ledger").
 #include "hvi/driver/simulation.hpp"
 #include "hvi/sph/pair_work.hpp"
 
