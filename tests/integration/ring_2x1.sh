@@ -14,7 +14,7 @@
 #     from the ring's ends vents with the products and leaves the plane by up to 17 degrees);
 #   - the energy error stays at round-off, below 1e-9: the deck's compatible energy update
 #     ([sph] energy) books the work of the detonation's pair forces exactly (measured 1.3e-14; the
-#     material update's first-order error was 2.1 % at this coarse spacing).
+#     material update's first-order error is 2.2 % at this coarse spacing).
 # Usage (tests/CMakeLists.txt): bash ring_2x1.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
 set -u
 HVI=${1:?usage: ring_2x1.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC}
