@@ -41,9 +41,8 @@ void Simulation::kick_particles(double first, double second, bool final, StepSum
   in.kinematics.list = &list_;
   in.kinematics.pair_active = pair_active_;
   in.pair_stress = p.f64(col.pair_stress);
-  const std::size_t pairs = list_.neighbours.size();
-  in.pair_viscosity = std::span<const double>(pair_viscosity_.data(), pairs);
-  in.pair_gradient = std::span<const double>(pair_viscosity_.data() + pairs, pairs);
+  in.pair_viscosity = pair_viscosity_;
+  in.pair_gradient = pair_gradient_;
   in.kick_velocity = kv;
   const std::size_t rows = p.n_total();
   pair_work_.resize(2 * rows);

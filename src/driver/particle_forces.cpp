@@ -63,10 +63,10 @@ void Simulation::compute_forces_for_particles() {
   if (viscosity_switched()) forces.viscosity_switch = p.f64(col.viscosity_switch);
   sph::ForceOutput out{p.f64(col.acceleration), p.f64(col.heating_rate), p.f64(col.signal_rate)};
   if (compatible_energy()) {
-    pair_viscosity_.resize(2 * list_.neighbours.size());
-    const std::size_t pairs = list_.neighbours.size();
-    out.pair_viscosity = std::span<double>(pair_viscosity_.data(), pairs);
-    out.pair_gradient = std::span<double>(pair_viscosity_.data() + pairs, pairs);
+    pair_viscosity_.resize(list_.neighbours.size());
+    pair_gradient_.resize(list_.neighbours.size());
+    out.pair_viscosity = pair_viscosity_;
+    out.pair_gradient = pair_gradient_;
   }
   {
     ScopedPhase phase(Phase::Forces);

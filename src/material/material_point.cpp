@@ -74,9 +74,7 @@ double update_material_point(const MaterialModel& model, const double* L, double
                      ? state.internal_energy
                      : (state.internal_energy + deviatoric_work - 0.5 * (state.pressure + A) * dv) / (1.0 + 0.5 * B * dv);
   double p_new = A + B * e_new;
-  if (context.energy_from_pairs) {
-    if (state.failed) p_new = std::max(p_new, 0.0);
-  } else if (state.failed && p_new < 0.0) {
+  if (state.failed && p_new < 0.0 && !context.energy_from_pairs) {
     // A failed point carries no tension: the pressure that does work at the end of the step is 0,
     // not the EOS's tension, which would otherwise heat an expanding failed point out of nothing.
     e_new = state.internal_energy + deviatoric_work - 0.5 * state.pressure * dv;

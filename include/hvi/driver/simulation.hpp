@@ -269,7 +269,8 @@ class Simulation {
   std::vector<double> velocity_at_step_;
   std::vector<double> gradient_scratch_;
   std::vector<std::uint8_t> pair_active_;  // empty while no particle nearby has failed
-  std::vector<double> pair_viscosity_;      // compatible energy: Pi_ab, then f of grad W, per listed pair at t^n
+  // Compatible energy: per listed pair at t^n, Pi_ab and the factor f of grad_a W_ab (particle_rates.hpp).
+  std::vector<double> pair_viscosity_, pair_gradient_;
   std::vector<double> pair_work_;           // compatible energy: [2 n_total] J/kg of the two half kicks
   std::vector<double> zero_stress_;         // total-Lagrangian viscosity pass: no stress
 };
