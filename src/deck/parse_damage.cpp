@@ -23,7 +23,8 @@ const std::vector<DamageKindKeys> kDamageKinds = {
     {"hosford_coulomb", DamageKind::HosfordCoulomb, {"a", "b", "c", "n"}}};
 
 const std::vector<std::string_view> kCommonKeys = {"kind",     "triaxiality_cutoff", "threshold_strain",
-                                                   "coupling", "initial_max",        "spall_pressure"};
+                                                   "coupling", "initial_max",        "initial_length",
+                                                   "initial_seed", "spall_pressure"};
 
 bool contains(const std::vector<std::string_view>& words, std::string_view word) {
   return std::find(words.begin(), words.end(), word) != words.end();
@@ -127,6 +128,12 @@ void parse_modifiers(const TableReader& damage, DamageParams& params) {
   if (params.initial_max >= params.critical_damage)
     damage.fail("initial_max", "must be below critical_damage (" + format_number(params.critical_damage) +
                                    "), got " + format_number(params.initial_max));
+  params.initial_length = damage.optional_number("initial_length", Range::at_least(0)).value_or(0.0);
+  if (params.initial_length > 0.0 && !(params.initial_max > 0.0))
+    damage.fail("initial_length", "needs initial_max > 0 (the initial damage it spreads over grains)");
+  params.initial_seed = static_cast<std::uint64_t>(damage.optional_integer("initial_seed", Range::at_least(0)).value_or(0));
+  if (params.initial_seed != 0 && !(params.initial_max > 0.0))
+    damage.fail("initial_seed", "needs initial_max > 0 (the initial damage it draws)");
   params.spall_pressure = damage.optional_number("spall_pressure");
   if (params.spall_pressure && *params.spall_pressure >= 0.0)
     damage.fail("spall_pressure",

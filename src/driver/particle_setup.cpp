@@ -111,7 +111,7 @@ void create_particles(const deck::Model& model, const std::vector<material::Mate
       // One smoothing length per body: h_factor times the deck spacing (thesis 3.3.4).
       h[i] = h0[i] = model.sph.h_factor * body.spacing;
       T[i] = mat.thermal.room_temperature;
-      damage[i] = material::initial_damage(mat.damage, g);
+      damage[i] = material::initial_damage(mat.damage, g, cloud.position[k].data());
       critical_work[i] = -1.0;
       lighting[i] = mat.is_explosive() ? material::lighting_time(model.detonations, static_cast<int>(b),
                                                                  cloud.position[k].data(),

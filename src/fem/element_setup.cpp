@@ -45,13 +45,19 @@ std::size_t initialize_elements(ElementSet& elements, std::span<const double> no
     lighting[i] = HUGE_VAL;
     // An explosive starts with its detonation energy E0 (per unit initial volume, 4.1.27), unburnt.
     const double e0 = m.eos.params.kind == deck::EosKind::Jwl ? m.eos.params.E0 / m.rho0 : 0.0;
+    double centroid[3] = {0.0, 0.0, 0.0};  // where the element's grain of initial damage is looked up
+    for (int a = 0; a < 8; ++a) {
+      centroid[0] += 0.125 * x.x[a];
+      centroid[1] += 0.125 * x.y[a];
+      centroid[2] += 0.125 * x.z[a];
+    }
     for (int g = 0; g < P; ++g) {
       const std::size_t k = static_cast<std::size_t>(P) * i + g;
       rho[k] = m.rho0;
       e[k] = e0;
       p[k] = m.is_explosive() ? 0.0 : material::eos_pressure(m.eos, m.rho0, e0);
       T[k] = m.thermal.room_temperature;
-      damage[k] = material::initial_damage(m.damage, id[i]);
+      damage[k] = material::initial_damage(m.damage, id[i], centroid);
       critical_work[k] = -1.0;
     }
     c[i] = material::longitudinal_sound_speed(m, m.rho0, e0);

@@ -1,5 +1,5 @@
-// Damage accumulation with the modifications of thesis 6.3.4, the coupling 2.3.27, the initial damage
-// 6.3.1 and the failure test; the models themselves are in damage_<model>.cpp.
+// Damage accumulation with the modifications of thesis 6.3.4, the coupling 2.3.27 and the failure test;
+// the models themselves are in damage_<model>.cpp, the initial damage (6.3.1) in initial_damage.cpp.
 #include "hvi/material/damage.hpp"
 
 #include <algorithm>
@@ -16,17 +16,6 @@ double damage_coupling(const deck::DamageParams& params, double damage) {
   if (params.coupling > 0.0) coupling = 1.0 - std::pow(D, 1.0 / params.coupling);   // 2.3.27
   if (params.kind == deck::DamageKind::Rittel) coupling *= 1.0 - std::pow(D, params.b);  // 4.1.19
   return std::max(0.0, coupling);
-}
-
-double initial_damage(const deck::DamageParams& params, std::uint64_t global_id) {
-  if (!(params.initial_max > 0.0)) return 0.0;
-  // splitmix64 of the id: a well-mixed 64-bit value, the top 53 bits as a double in [0, 1).
-  std::uint64_t z = global_id + 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  z ^= z >> 31;
-  const double random = static_cast<double>(z >> 11) * 0x1.0p-53;
-  return params.initial_max * random * random;
 }
 
 void accumulate_damage(const MaterialModel& model, const DamageInput& in, DamageState& state) {

@@ -139,13 +139,15 @@ TEST(DeckDamageKeys, Modifiers) {
   EXPECT_EQ(plain.initial_max, 0.0);
   EXPECT_FALSE(plain.spall_pressure);
   for (const char* line : {"triaxiality_cutoff = -0.3333", "threshold_strain = 0.1", "coupling = 0.3",
-                           "initial_max = 0.1", "spall_pressure = -3e9"})
+                           "initial_max = 0.1", "initial_length = 2e-3", "initial_seed = 7", "spall_pressure = -3e9"})
     lines.push_back(line);
   const DamageParams d = steel_with(lines).damage;
   EXPECT_EQ(d.triaxiality_cutoff, -0.3333);
   EXPECT_EQ(d.threshold_strain, 0.1);
   EXPECT_EQ(d.coupling, 0.3);
   EXPECT_EQ(d.initial_max, 0.1);
+  EXPECT_EQ(d.initial_length, 2e-3);
+  EXPECT_EQ(d.initial_seed, 7u);
   EXPECT_EQ(d.spall_pressure, -3e9);
 }
 
@@ -235,6 +237,10 @@ TEST(DeckDamageKeys, RangesOfTheModifiers) {
       {"initial_max = 1", "must be in [0, 1), got 1"},
       {"initial_max = -0.1", "must be in [0, 1), got -0.1"},
       {"initial_max = 0.35", "must be below critical_damage (0.35), got 0.35"},
+      {"initial_length = -1e-3", "must be >= 0, got -0.001"},
+      {"initial_length = 2e-3", "needs initial_max > 0 (the initial damage it spreads over grains)"},
+      {"initial_seed = -1", "must be >= 0, got -1"},
+      {"initial_seed = 3", "needs initial_max > 0 (the initial damage it draws)"},
       {"spall_pressure = 0", "must be < 0 (a tension), got 0"},
       {"spall_pressure = 3e9", "must be < 0 (a tension), got 3e+09"}};
   for (const auto& [line, message] : cases) {

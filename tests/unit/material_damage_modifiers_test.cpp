@@ -176,6 +176,8 @@ TEST(DamageModifiers, SpallPressureFails) {
 
 // ---------------------------------------------------------------- initial damage (6.3.1)
 
+constexpr double kOrigin[3] = {0.0, 0.0, 0.0};  // without a grain size D0 ignores the position
+
 // D0 = D0max rand^2 with rand uniform on [0, 1): D0 in [0, D0max), mean D0max / 3, variance
 // D0max^2 (1/5 - 1/9); half the ids below D0max / 4 (rand < 1/2). Over N = 200000 ids the standard
 // error of the mean is 0.1 sqrt(4/45) / sqrt(N) = 6.7e-5 and of the fraction 1.1e-3; we allow 5 of them.
@@ -187,7 +189,7 @@ TEST(DamageInitial, DistributionOfTheInitialDamage) {
   std::uint64_t below_quarter = 0;
   std::set<double> distinct;
   for (std::uint64_t id = 0; id < n; ++id) {
-    const double d = initial_damage(p, id);
+    const double d = initial_damage(p, id, kOrigin);
     ASSERT_GE(d, 0.0);
     ASSERT_LT(d, 0.1);
     sum += d;
@@ -206,15 +208,106 @@ TEST(DamageInitial, DistributionOfTheInitialDamage) {
 TEST(DamageInitial, ReproduciblePerId) {
   DamageParams p;
   p.initial_max = 0.3;
-  const double first = initial_damage(p, 12345);
-  for (std::uint64_t id = 0; id < 100; ++id) initial_damage(p, id);
-  EXPECT_EQ(initial_damage(p, 12345), first);
-  EXPECT_NE(initial_damage(p, 1ULL << 40), initial_damage(p, (1ULL << 40) + 1));
+  const double first = initial_damage(p, 12345, kOrigin);
+  for (std::uint64_t id = 0; id < 100; ++id) initial_damage(p, id, kOrigin);
+  EXPECT_EQ(initial_damage(p, 12345, kOrigin), first);
+  EXPECT_NE(initial_damage(p, 1ULL << 40, kOrigin), initial_damage(p, (1ULL << 40) + 1, kOrigin));
   DamageParams half = p;
   half.initial_max = 0.15;
-  EXPECT_DOUBLE_EQ(initial_damage(half, 12345), 0.5 * first);  // D0max only scales
+  EXPECT_DOUBLE_EQ(initial_damage(half, 12345, kOrigin), 0.5 * first);  // D0max only scales
   p.initial_max = 0.0;
-  EXPECT_EQ(initial_damage(p, 12345), 0.0);
+  EXPECT_EQ(initial_damage(p, 12345, kOrigin), 0.0);
+}
+
+// Seed 0 is the field earlier versions drew (the value below is theirs for id 12345); another seed is
+// another realisation: other values, the same statistics (its mean over 200000 ids as above).
+TEST(DamageInitial, SeedPicksAnotherRealisation) {
+  DamageParams p;
+  p.initial_max = 0.1;
+  const double seed0 = initial_damage(p, 12345, kOrigin);
+  EXPECT_EQ(seed0, 0.0017710198211035274);
+  p.initial_seed = 1;
+  EXPECT_NE(initial_damage(p, 12345, kOrigin), seed0);
+  const std::uint64_t n = 200000;
+  double sum = 0.0;
+  for (std::uint64_t id = 0; id < n; ++id) sum += initial_damage(p, id, kOrigin);
+  EXPECT_NEAR(sum / n, 0.1 / 3.0, 5.0 * 0.1 * std::sqrt(4.0 / 45.0) / std::sqrt(double(n)));
+  p.initial_length = 3e-3;
+  const double x[3] = {0.01, 0.02, 0.03};
+  DamageParams other = p;
+  other.initial_seed = 2;
+  EXPECT_NE(initial_damage(p, 0, x), initial_damage(other, 0, x));
+}
+
+// With a grain size l the rand belongs to a grain, not to a point: the id no longer matters, and
+// every grain is as likely to be weak as a point was. Points 10 l apart lie in different grains, so
+// 20000 of them sample the per-grain rand independently: the same mean and median as above.
+TEST(DamageInitialGrains, EachGrainDrawsTheThesisDistribution) {
+  DamageParams p;
+  p.initial_max = 0.1;
+  p.initial_length = 2e-3;
+  const double x[3] = {0.0123, -0.0456, 0.0789};
+  EXPECT_EQ(initial_damage(p, 1, x), initial_damage(p, 987654321, x));
+  const int n = 20000;
+  double sum = 0.0;
+  int below_quarter = 0;
+  for (int i = 0; i < n; ++i) {
+    const double at[3] = {20e-3 * (i % 100) - 1.0, 20e-3 * (i / 100) + 0.3, -0.01};
+    const double d = initial_damage(p, 0, at);
+    ASSERT_GE(d, 0.0);
+    ASSERT_LT(d, 0.1);
+    sum += d;
+    if (d < 0.025) ++below_quarter;
+  }
+  EXPECT_NEAR(sum / n, 0.1 / 3.0, 5.0 * 0.1 * std::sqrt(4.0 / 45.0) / std::sqrt(double(n)));
+  EXPECT_NEAR(double(below_quarter) / n, 0.5, 5.0 * 0.5 / std::sqrt(double(n)));
+}
+
+// One seed per lattice cell of edge l: a cube of edge 12 l holds 1728 seeds, so a fine sampling of
+// it meets at least those grains whose seeds are inside (nearly all of them: a grain's part inside is
+// missed only when it is thinner than the sampling step) and at most those of the 14^3 = 2744 cells
+// that reach it (measured 2343). A grain size of l/2 or 2 l would give about 8 times more or fewer.
+TEST(DamageInitialGrains, GrainsHaveTheGivenSize) {
+  DamageParams p;
+  p.initial_max = 0.1;
+  p.initial_length = 1e-3;
+  std::set<double> grains;
+  const int n = 96;  // 8 samples per grain size
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const double x[3] = {0.3e-3 + 12e-3 * (i + 0.5) / n, -5e-3 + 12e-3 * (j + 0.5) / n, 7e-3 + 12e-3 * (k + 0.5) / n};
+        grains.insert(initial_damage(p, 0, x));
+      }
+  EXPECT_GT(grains.size(), 1600u);
+  EXPECT_LT(grains.size(), 2744u);
+}
+
+// The point of a grain size: the weak spots stay where they are when the spacing changes. Two
+// lattices of a 40 mm cube, spacing 1 mm and 0.5 mm: each coarse point's nearest fine point (0.43 mm
+// away) has the very same D0 in most cases with 5 mm grains (it is in another grain only near a grain
+// boundary: measured 88 %); with one rand per point (the thesis's D0) the two lattices share nothing.
+TEST(DamageInitialGrains, SameWeakSpotsAtAnySpacing) {
+  const auto matching_fraction = [](const DamageParams& p) {
+    int same = 0, total = 0;
+    for (int i = 0; i < 40; ++i)
+      for (int j = 0; j < 40; ++j)
+        for (int k = 0; k < 40; ++k) {
+          const std::uint64_t coarse_id = 1600u * i + 40u * j + k;
+          const std::uint64_t fine_id = 64000u + 6400u * (2 * i) + 80u * (2 * j) + 2 * k;
+          const double coarse[3] = {1e-3 * (i + 0.5), 1e-3 * (j + 0.5), 1e-3 * (k + 0.5)};
+          const double fine[3] = {0.5e-3 * (2 * i + 0.5), 0.5e-3 * (2 * j + 0.5), 0.5e-3 * (2 * k + 0.5)};
+          same += initial_damage(p, coarse_id, coarse) == initial_damage(p, fine_id, fine);
+          ++total;
+        }
+    return double(same) / total;
+  };
+  DamageParams per_point;
+  per_point.initial_max = 0.1;
+  EXPECT_LT(matching_fraction(per_point), 1e-3);
+  DamageParams grains = per_point;
+  grains.initial_length = 5e-3;
+  EXPECT_GT(matching_fraction(grains), 0.75);
 }
 
 }  // namespace

@@ -168,7 +168,9 @@ struct DamageParams {
   std::optional<double> triaxiality_cutoff;   // no damage below this triaxiality (6.3.4)
   double threshold_strain = 0.0;         // no damage below this plastic strain (6.3.4)
   double coupling = 0.0;                 // c in C_D = 1 - D^(1/c) (2.3.27); 0: uncoupled
-  double initial_max = 0.0;              // D0 = initial_max rand^2, rand from the global id (6.3.1)
+  double initial_max = 0.0;              // D0 = initial_max rand^2 (6.3.1)
+  double initial_length = 0.0;           // grain size of rand (m); 0: one rand per point, from its id
+  std::uint64_t initial_seed = 0;        // which realisation of the random D0
   std::optional<double> spall_pressure;  // fail when p falls below this (negative, tension)
   SourceLocation where;
 };

@@ -37,9 +37,14 @@ struct DamageInput {
 // model softens by its own factor 1 - D^b as well (4.1.19): C_D = (1 - D^b)(1 - D^(1/c)).
 double damage_coupling(const deck::DamageParams& params, double damage);
 
-// D0 = initial_max rand^2 (6.3.1), rand in [0, 1) a hash of the global id only, so it does not change
-// with the number of ranks or the order of the particles.
-double initial_damage(const deck::DamageParams& params, std::uint64_t global_id);
+// D0 = initial_max rand^2 (6.3.1), rand in [0, 1). With initial_length = 0 (the thesis) rand is a hash
+// of the point's global id; with initial_length = l > 0 it is the rand of the grain that holds the
+// point's initial position x: a Voronoi tessellation of space into grains of mean size l, one seed per
+// lattice cell of edge l, at a hashed place inside it. Either way D0 does not change with the number
+// of ranks or the order of the points, and with a grain size it does not change with the spacing
+// either: the weak spots are a property of the material, not of the particle lattice. initial_seed
+// picks another realisation of the same statistics (seed 0 is the field of earlier versions).
+double initial_damage(const deck::DamageParams& params, std::uint64_t global_id, const double x[3]);
 
 // Adds this increment's damage to `state` (models of 4.1.2 with the modifiers of 6.3.4): none while the
 // triaxiality eta = -p / sigma_eq (2.3.26) is below triaxiality_cutoff, none for the part of the
