@@ -36,6 +36,7 @@ void Simulation::compute_forces_for_particles() {
   kinematics.n_owned = p.n_owned;
   kinematics.list = &list_;
   kinematics.pair_active = pair_active_;
+  kinematics.solid = solid_particles();
   gradient_scratch_.resize(15 * p.n_total());
   {
     ScopedPhase phase(Phase::VelocityGradient);
@@ -80,6 +81,19 @@ void Simulation::bcast_material_state() {
   std::vector<int> columns = {col.density, col.smoothing_length, col.pair_stress, col.sound_speed, col.failed};
   if (viscosity_switched()) columns.push_back(col.viscosity_switch);
   decomposition_.halo().bcast(p.table, columns);
+}
+
+std::span<const std::uint8_t> Simulation::solid_particles() {
+  const sph::ParticleSet& p = particles_;
+  const auto material = p.i32(p.col.material);
+  solid_.resize(p.n_total());
+  bool mixed = false;
+  for (std::size_t i = 0; i < p.n_total(); ++i) {
+    solid_[i] = materials_[material[i]].has_strength() ? 1 : 0;
+    mixed = mixed || solid_[i] != solid_[0];
+  }
+  // One kind only (every model without products): nothing to leave out, the loop skips the test.
+  return mixed ? std::span<const std::uint8_t>(solid_) : std::span<const std::uint8_t>();
 }
 
 bool Simulation::viscosity_switched() const {

@@ -51,6 +51,7 @@ void velocity_gradient_loop(const KinematicsInput& in, double* T, double* M) {
   const std::int32_t* offsets = in.list->offsets.data();
   const std::int32_t* nbr = in.list->neighbours.data();
   const std::uint8_t* active = in.pair_active.empty() ? nullptr : in.pair_active.data();
+  const std::uint8_t* solid = in.solid.empty() ? nullptr : in.solid.data();
   constexpr double reach = Kernel::support;
   for (std::size_t a = 0; a < in.n_owned; ++a) {
     const double xa = x[3 * a], ya = x[3 * a + 1], za = x[3 * a + 2];
@@ -70,7 +71,9 @@ void velocity_gradient_loop(const KinematicsInput& in, double* T, double* M) {
       const double f = kernel_gradient_factor<Kernel>(std::sqrt(r2), hab);
       const double gx = f * dx, gy = f * dy, gz = f * dz;  // grad_a W_ab
       // A side whose stress does not act through the pair does not see the other particle.
-      const double sa = sides & kPairSideA ? 1.0 : 0.0, sb = sides & kPairSideB ? 1.0 : 0.0;
+      double sa = sides & kPairSideA ? 1.0 : 0.0, sb = sides & kPairSideB ? 1.0 : 0.0;
+      // Nor does a solid see a neighbour without strength (KinematicsInput::solid).
+      if (solid && solid[a] != solid[b]) (solid[a] ? sa : sb) = 0.0;
       const double ux = v[3 * b] - vxa, uy = v[3 * b + 1] - vya, uz = v[3 * b + 2] - vza;  // v_b - v_a
       const double o[9] = {ux * gx, ux * gy, ux * gz, uy * gx, uy * gy, uy * gz, uz * gx, uz * gy, uz * gz};
       const double wb = sa * (corrected ? m[b] / rho[b] : m[b]), wab = sb * wa;

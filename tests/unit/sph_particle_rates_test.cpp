@@ -34,6 +34,7 @@ struct BlockRates {
   std::vector<double> sound_speed, pair_stress, acceleration, heating, signal;
   ArtificialViscosity viscosity{0.0, 0.0, 0.01};
   std::vector<double> switch_factor;  // the viscosity switch f per particle; empty: none
+  std::vector<std::uint8_t> solid;    // KinematicsInput::solid; empty: every neighbour counts
 
   BlockRates() : block(hvi::test::make_lattice_block(kN, kDx, kH, kRho)) {
     const std::size_t n = block.size();
@@ -52,7 +53,7 @@ struct BlockRates {
   std::size_t size() const { return block.size(); }
 
   hvi::sph::KinematicsInput kinematics() const {
-    return {block.position, velocity, block.mass, block.smoothing_length, block.density, size(), &list, {}};
+    return {block.position, velocity, block.mass, block.smoothing_length, block.density, size(), &list, {}, solid};
   }
   void velocity_gradient(PairForm form) {
     hvi::sph::calc_velocity_gradient_for_particles(KernelKind::CubicSpline, form, kinematics(), {L, B, scratch});
@@ -185,6 +186,41 @@ TEST(SphParticleRates, CorrectedGradientOfRigidRotationHasNoStrainRate) {
     ASSERT_LT(D.norm(), 1e-10 * omega.norm()) << "particle " << a;
     ASSERT_LT((L - W).norm(), 1e-10 * omega.norm()) << "particle " << a;
   }
+}
+
+// A fluid sliding along a solid (explosion products along the bore of decks/ring_2x1.toml): the lower
+// half of the block is a solid at rest, the upper half a fluid moving at 100 m/s along x. A solid's
+// velocity gradient leaves out the fluid (KinematicsInput::solid), so the solid does not deform at
+// all; with every neighbour counted, the solid's top layers would be sheared at about 100 m/s over a
+// kernel, 4e4 1/s, and yield. The fluid still sees the solid: its shear at the interface is there.
+TEST(SphParticleRates, FluidSlidingAlongASolidDoesNotShearIt) {
+  BlockRates rates;
+  rates.solid.assign(rates.size(), 0);
+  for (int k = 0; k < kN; ++k)
+    for (int j = 0; j < kN; ++j)
+      for (int i = 0; i < kN; ++i) {
+        const int a = rates.block.index(i, j, k);
+        rates.solid[a] = k < kN / 2;
+        if (k >= kN / 2) rates.velocity[3 * a] = 100.0;
+      }
+  const int top_solid = rates.block.index(5, 5, kN / 2 - 1), bottom_fluid = rates.block.index(5, 5, kN / 2);
+  for (const PairForm form : {PairForm::Corrected, PairForm::Plain}) {
+    rates.velocity_gradient(form);
+    for (std::size_t a = 0; a < rates.size(); ++a)
+      if (rates.solid[a]) ASSERT_EQ(rates.gradient_of(a).norm(), 0.0) << "solid particle " << a;
+    EXPECT_GT(std::abs(rates.gradient_of(bottom_fluid)(0, 2)), 1e4);
+  }
+  const std::vector<std::uint8_t> mask = rates.solid;
+  rates.solid.clear();
+  rates.velocity_gradient(PairForm::Corrected);
+  EXPECT_GT(std::abs(rates.gradient_of(top_solid)(0, 2)), 1e4);  // the shear the mask keeps out
+  // A linear field: the solid at the interface, left with its own neighbours only, is exact as at a
+  // free surface.
+  rates.solid = mask;
+  set_linear_velocity(rates, kA, kOffset);
+  rates.velocity_gradient(PairForm::Corrected);
+  for (std::size_t a = 0; a < rates.size(); ++a)
+    ASSERT_LT((rates.gradient_of(a) - kA).norm(), 1e-10 * kA.norm()) << "particle " << a;
 }
 
 // A uniform stress has zero divergence: the pair forces cancel at a particle whose neighbours are

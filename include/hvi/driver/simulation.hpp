@@ -179,6 +179,9 @@ class Simulation {
   // Throws NumericalError on every rank when any rank's update was not sound.
   void check_material_state(bool sound) const;
   void update_pair_activity();
+  // KinematicsInput::solid: 1 per owned and ghost particle whose material has strength; empty when
+  // this rank's particles are all of one kind.
+  std::span<const std::uint8_t> solid_particles();
   // [sph] viscosity switch = "balsara": the factor of every owned particle from its L (particle_rates.hpp).
   bool viscosity_switched() const;
   void update_viscosity_switch();
@@ -269,6 +272,7 @@ class Simulation {
   std::vector<double> velocity_at_step_;
   std::vector<double> gradient_scratch_;
   std::vector<std::uint8_t> pair_active_;  // empty while no particle nearby has failed
+  std::vector<std::uint8_t> solid_;        // solid_particles()
   // Compatible energy: per listed pair at t^n, Pi_ab and the factor f of grad_a W_ab (particle_rates.hpp).
   std::vector<double> pair_viscosity_, pair_gradient_;
   std::vector<double> pair_work_;           // compatible energy: [2 n_total] J/kg of the two half kicks

@@ -41,6 +41,11 @@ struct KinematicsInput {
   // whose velocity gradient sees the other (kPairCut: none, no viscosity either). Empty: every listed
   // pair is kPairFull.
   std::span<const std::uint8_t> pair_active;
+  // [n_total] 1 for a particle whose material has strength. A solid's velocity gradient leaves out
+  // its neighbours without strength (explosion products, fluids): they push it through the pair
+  // forces, but they slide along it, so their velocity is no part of its deformation. Empty: every
+  // neighbour counts.
+  std::span<const std::uint8_t> solid;
 };
 
 struct KinematicsOutput {
