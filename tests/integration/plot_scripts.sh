@@ -2,7 +2,9 @@
 # The plotting helpers run headless with Debian's python3 and write PNGs: scripts/plot_history.py
 # on a generated history.csv (docs/output.md columns plus the extras hvi writes) and
 # scripts/plot_fragments.py on a generated fragment table, with and without --expected-mass, and on
-# a distribution CSV; each must exit 0 and leave a non-empty PNG (checked by its signature). Bad
+# a distribution CSV, and scripts/ring_fragments.py on two generated ring runs (its table must count
+# the 32 fragments and the 4 of at least 1 g of each, and give the mean of the two seeds); each must
+# exit 0 and leave a non-empty PNG (checked by its signature). Bad
 # input (a CSV without the columns) must fail with a message. Without matplotlib the test is
 # skipped (exit 0, with a message).
 #
@@ -68,6 +70,19 @@ check_png normalised.png "plot_fragments.py --expected-mass"
 run distribution "$PYTHON" "$SRC/scripts/plot_fragments.py" fragments_distribution.csv distribution.png
 check_png distribution.png "plot_fragments.py on a distribution CSV"
 
+for seed in 0 1; do
+  mkdir -p "rings/ring_2e-3_seed$seed" && cp fragments.csv "rings/ring_2e-3_seed$seed/fragments_000001.csv" &&
+    cp history.csv "rings/ring_2e-3_seed$seed/history.csv"
+done
+run ring_fragments "$PYTHON" "$SRC/scripts/ring_fragments.py" rings --spacings 2e-3 --seeds 0 1 2
+check_png rings/ring_fragments.png "ring_fragments.py"
+if ! grep -q '^| 2 | 1 | 32 | 4 |' ring_fragments.log || ! grep -q '^| 2 | mean (range) | 32.0 (32.0-32.0) | 4.0 (4.0-4.0) |' ring_fragments.log ||
+  ! grep -q '^| 2 | 2 | not run |' ring_fragments.log; then
+  cat ring_fragments.log
+  echo "FAIL: ring_fragments.py's table should count 32 fragments, 4 of at least 1 g, in each seed's run, and list seed 2 as not run"
+  fail=1
+fi
+
 if "$PYTHON" "$SRC/scripts/plot_fragments.py" not_a_table.csv bad.png >bad.log 2>&1 || ! grep -q "no 'mass' column" bad.log; then
   cat bad.log
   echo "FAIL: plot_fragments.py should reject a CSV without a mass column"
@@ -79,5 +94,5 @@ if "$PYTHON" "$SRC/scripts/plot_history.py" not_a_table.csv bad.png >bad.log 2>&
   fail=1
 fi
 
-((fail == 0)) && echo "OK: plot_history.py and plot_fragments.py write PNGs"
+((fail == 0)) && echo "OK: plot_history.py, plot_fragments.py and ring_fragments.py write PNGs"
 exit $fail

@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
 # The thesis's Application I (chapter 6) as decks/ring_2x1.toml sets it up (Comp B with programmed
 # burn in a CS + Lemaitre ring steel ring, 2:1), at a 2 mm spacing instead of 1.2 mm (3900 ring
-# particles; about 30 s on 2 ranks), run to 100 us. The material issue asks that the ring
+# particles; about 60 s on 2 ranks), run to 100 us. The material issue asks that the ring
 # detonates, expands and breaks into fragments, with the fastest fragment compared against the
 # Gurney estimate and the thesis's measurements. Checked from fragments_000020.csv (100 us):
-#   - it broke: at least 5 fragments of at least 1 g (measured 13, 3.9-16.0 g), and none holds
+#   - it broke: at least 5 fragments of at least 1 g (measured 10, 9.8-26.9 g), and none holds
 #     more than a quarter of the 213 g ring;
+#   - the fragments hold at least 67 % of the ring mass: the thesis recovered 67 % of it as fragments
+#     from the water basin (6.1.3), so the real ring's fragments held at least that much; measured
+#     83.9 %. (Before a solid's velocity gradient left out the products, the products streaming
+#     along the bore failed the ring's whole inner particle layer: 47.8 %.)
 #   - the fastest fragment lies in the thesis's measured band, 400-1100 m/s (Fig. 6.4), and below
 #     the Gurney estimate for an infinitely long cylinder of this wall, 1090 m/s (the ring is short:
-#     the products vent at its ends); measured 509 m/s;
+#     the products vent at its ends); measured 449 m/s;
 #   - the fragments fly outwards: the velocity of each fragment of at least 1 g within 10 degrees of
-#     the radial direction of its centre of mass (measured within 7; debris of a few particles
+#     the radial direction of its centre of mass (measured within 5; debris of a few particles
 #     from the ring's ends vents with the products and leaves the plane by up to 17 degrees);
 #   - the energy error stays at round-off, below 1e-9: the deck's compatible energy update
 #     ([sph] energy) books the work of the detonation's pair forces exactly (measured 1.3e-14; the
@@ -47,7 +51,8 @@ pieces = [m for m in masses if m >= 1e-3]
 check(len(pieces) >= 5, f"{len(pieces)} fragments of at least 1 g (>= 5), {len(fragments)} in all")
 largest = max(masses) if masses else 0.0
 check(0.0 < largest < 0.25 * ring_mass, f"largest fragment {largest * 1e3:.1f} g (< a quarter of the ring)")
-print(f"fragments hold {100 * sum(masses) / ring_mass:.1f} % of the ring mass")
+held = sum(masses) / ring_mass
+check(held >= 0.67, f"fragments hold {100 * held:.1f} % of the ring mass (>= the 67 % the thesis recovered)")
 fastest = max((float(f["speed"]) for f in fragments), default=0.0)
 check(400.0 <= fastest <= 1100.0, f"fastest fragment {fastest:.0f} m/s (thesis 400-1100 m/s)")
 check(fastest < 1090.0, f"fastest fragment {fastest:.0f} m/s below the Gurney estimate 1090 m/s")
