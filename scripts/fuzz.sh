@@ -6,12 +6,16 @@
 # stops, saves it as OUT/<target>/crash-* (or timeout-*), and this script exits with 1.
 # Needs: clang, libclang-rt-14-dev (Debian), Open MPI headers.
 #
-# Usage: scripts/fuzz.sh [SECONDS]        (OUT: out/fuzz; BUILD: build-fuzz)
+# SEED (default: a new one each run) fixes libFuzzer's random sequence: CI uses one, so that what it
+# finds a local run with that seed finds too; runs without it explore further.
+#
+# Usage: scripts/fuzz.sh [SECONDS]        (OUT: out/fuzz; BUILD: build-fuzz; SEED)
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 seconds=${1:-60}
 build=${BUILD:-$root/build-fuzz}
 out=${OUT:-$root/out/fuzz}
+mkdir -p "$out" && out=$(cd "$out" && pwd) || exit 1  # absolute: each target runs in its own folder
 cmake -S "$root/tests/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null || exit 1
 cmake --build "$build" -j "$(nproc)" >/dev/null || { cmake --build "$build" 2>&1 | tail -20; exit 1; }
 
@@ -25,7 +29,7 @@ seeds() {
 }
 declare -A corpus
 corpus[deck]=$(seeds deck "$root"/decks/*.toml "$root"/tests/fuzz/seeds/*.toml)
-corpus[material_file]=$(seeds material_file "$root"/decks/materials/*.toml)
+corpus[material_file]=$(seeds material_file "$root"/decks/materials/*.toml "$root"/tests/fuzz/seeds/*.toml)
 corpus[mesh_gmsh]=$(seeds mesh_gmsh "$root"/tests/data/meshes/*.msh)
 corpus[mesh_lsdyna]=$(seeds mesh_lsdyna "$root"/tests/data/meshes/*.k)
 corpus[points_csv]=$(seeds points_csv "$root"/tests/fuzz/seeds/points/*.csv)
@@ -35,7 +39,7 @@ for target in deck material_file mesh_gmsh mesh_lsdyna points_csv; do
   dir=${corpus[$target]}
   log=$dir/fuzz.log
   # The deck target resolves includes against the repository's decks/ as hvi does.
-  (cd "$dir" && ASAN_OPTIONS=detect_leaks=0 "$build/fuzz_$target" -max_total_time="$seconds" -timeout=10 \
+  (cd "$dir" && ASAN_OPTIONS=detect_leaks=0 "$build/fuzz_$target" -max_total_time="$seconds" -timeout=10 -seed="${SEED:-0}" \
     -max_len=16384 -print_final_stats=1 corpus >"$log" 2>&1)
   code=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")

@@ -1,7 +1,6 @@
 #include "syntax_error.hpp"
 
 #include <cctype>
-#include <cstring>
 #include <vector>
 
 namespace hvi::deck::detail {
@@ -74,68 +73,6 @@ SyntaxContext syntax_context(const std::string& text, int line, int column) {
     }
   }
   return context;
-}
-
-TextPosition first_bare_non_ascii(const std::string& text) {
-  enum class State { Bare, Comment, Basic, Literal, MultiBasic, MultiLiteral } state = State::Bare;
-  int line = 1, column = 0;
-  const auto at = [&](std::size_t i, const char* token) { return text.compare(i, std::strlen(token), token) == 0; };
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const auto byte = static_cast<unsigned char>(text[i]);
-    if ((byte & 0xC0) != 0x80) ++column;  // a code point starts here
-    if (byte == '\n') {
-      ++line;
-      column = 0;
-      if (state == State::Comment || state == State::Basic || state == State::Literal) state = State::Bare;
-      continue;
-    }
-    // Opening and closing triple quotes move three bytes on.
-    const auto skip_triple = [&](State next) {
-      state = next;
-      i += 2;
-      column += 2;
-    };
-    switch (state) {
-      case State::Bare:
-        if (byte >= 0x80) {
-          std::size_t end = i + 1;
-          while (end < text.size() && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) ++end;
-          return {line, column, text.substr(i, end - i)};
-        }
-        if (byte == '#') {
-          state = State::Comment;
-        } else if (at(i, "\"\"\"")) {
-          skip_triple(State::MultiBasic);
-        } else if (at(i, "'''")) {
-          skip_triple(State::MultiLiteral);
-        } else if (byte == '"') {
-          state = State::Basic;
-        } else if (byte == '\'') {
-          state = State::Literal;
-        }
-        break;
-      case State::Comment:
-        break;
-      case State::Basic:
-      case State::MultiBasic:
-        if (byte == '\\' && i + 1 < text.size() && text[i + 1] != '\n') {
-          ++i;  // the escaped character cannot end the string
-          if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++column;
-        } else if (state == State::Basic && byte == '"') {
-          state = State::Bare;
-        } else if (state == State::MultiBasic && at(i, "\"\"\"")) {
-          skip_triple(State::Bare);
-        }
-        break;
-      case State::Literal:
-        if (byte == '\'') state = State::Bare;
-        break;
-      case State::MultiLiteral:
-        if (at(i, "'''")) skip_triple(State::Bare);
-        break;
-    }
-  }
-  return {};
 }
 
 }  // namespace hvi::deck::detail

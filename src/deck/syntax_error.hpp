@@ -13,13 +13,4 @@ struct SyntaxContext {
 // `line` and `column` count from 1, as toml++ reports them.
 SyntaxContext syntax_context(const std::string& text, int line, int column);
 
-// Where the first character beyond ASCII outside a string or comment is (TOML allows none there),
-// or line 0. parse_toml refuses such text itself: toml++ 3.3 (Debian 12) reaches
-// __builtin_unreachable on U+00A1-U+0499 there (found by tests/fuzz), undefined behaviour.
-struct TextPosition {
-  int line = 0, column = 0;
-  std::string character;  // its UTF-8 bytes
-};
-TextPosition first_bare_non_ascii(const std::string& text);
-
 }  // namespace hvi::deck::detail

@@ -6,6 +6,7 @@
 
 #include "did_you_mean.hpp"
 #include "syntax_error.hpp"
+#include "toml_unicode.hpp"
 
 namespace hvi::deck::detail {
 
@@ -49,19 +50,34 @@ bool before(const toml::source_position& a, const toml::source_position& b) {
 
 }  // namespace
 
-toml::table parse_toml(const std::string& text, const std::string& file) {
-  if (const TextPosition bad = first_bare_non_ascii(text); bad.line > 0) {
+toml::table parse_toml(const std::string& deck_text, const std::string& file) {
+  // A byte-order mark (editors on Windows write one) is not part of the text; toml++ skips it too.
+  const std::string text = deck_text.starts_with("\xEF\xBB\xBF") ? deck_text.substr(3) : deck_text;
+  if (const TextPosition bad = first_invalid_utf8(text); bad.line > 0) {
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(bad.character[0]));
+    throw InputError({file, bad.line, bad.column}, "",
+                     std::string("the text is not UTF-8 here (byte ") + byte + "): save the file as UTF-8");
+  }
+  const auto refuse = [&](const TextPosition& bad, const std::string& why) {
     const SyntaxContext context = syntax_context(text, bad.line, bad.column);
     throw InputError({file, bad.line, bad.column}, context.key,
-                     "unexpected character '" + bad.character +
-                         "': TOML allows characters beyond ASCII only in strings and comments\n" + context.excerpt);
-  }
+                     "unexpected character '" + bad.character + "': " + why + "\n" + context.excerpt);
+  };
+  if (const TextPosition bad = first_plane16(text); bad.line > 0)
+    refuse(bad, "private-use characters of plane 16 (U+100000-U+10FFFF) are not accepted");
+  if (const TextPosition bad = first_bare_non_ascii(text); bad.line > 0)
+    refuse(bad, "TOML allows characters beyond ASCII only in strings and comments");
+  // toml_unicode.hpp: why toml++ is given the text with U+0080-U+FFFF moved to plane 16.
+  const bool ascii = std::all_of(text.begin(), text.end(), [](char c) { return static_cast<unsigned char>(c) < 0x80; });
   try {
-    return toml::parse(text, std::string_view(file));
+    toml::table table = toml::parse(ascii ? text : shift_to_plane16(text), std::string_view(file));
+    if (!ascii) shift_from_plane16(table);
+    return table;
   } catch (const toml::parse_error& error) {
     const SourceLocation at = location_in(file, error.source());
     const SyntaxContext context = syntax_context(text, at.line, at.column);
-    std::string message(error.description());
+    std::string message = shift_from_plane16(error.description());
     if (!context.excerpt.empty()) message += "\n" + context.excerpt;
     throw InputError(at, context.key, message);
   }

@@ -10,4 +10,5 @@ set -u
 SRC=${2:?usage: fuzz_parsers.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC}
 WORK=${3:?work dir}
 rm -rf "$WORK" && mkdir -p "$WORK" || exit 1
-BUILD=$WORK/build OUT=$WORK/out "$SRC/scripts/fuzz.sh" 20
+# A fixed seed: a finding here is one `SEED=1 scripts/fuzz.sh 20` reproduces.
+BUILD=$WORK/build OUT=$WORK/out SEED=1 "$SRC/scripts/fuzz.sh" 20

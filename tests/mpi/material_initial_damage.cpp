@@ -133,7 +133,9 @@ TEST_P(MaterialInitialDamage, SameOnOneAndTwoRanks) {
       // 3 mm grains are too few in this 20 x 20 x 4 mm plate for a mean worth testing (the unit
       // tests sample them).
       ASSERT_EQ(damaged, 1600u);
-      if (GetParam().empty()) EXPECT_NEAR(sum / damaged, 0.1 / 3.0, 5.0 * 7.5e-4);
+      if (GetParam().empty()) {
+        EXPECT_NEAR(sum / damaged, 0.1 / 3.0, 5.0 * 7.5e-4);
+      }
     }
     MPI_Barrier(MPI_COMM_WORLD);
   }

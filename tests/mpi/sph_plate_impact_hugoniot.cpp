@@ -126,7 +126,9 @@ TEST_P(SphPlateImpact, ShockStateMatchesTheHugoniot) {
   // a spatial error of the SPH shock, not of the time integration. Its density is 0.07 % below the
   // Hugoniot's, and through the Mie-Grueneisen Gamma rho0 that is 4-5 % of the energy.
   EXPECT_NEAR(heat_behind / jump, 1.0, 0.05) << "internal energy " << heat_behind << " J/kg";
-  if (energy == "compatible") EXPECT_LT(worst_error, 1e-11);
+  if (energy == "compatible") {
+    EXPECT_LT(worst_error, 1e-11);
+  }
   if (hvi::test::comm_rank() == 0)
     std::printf("%s energy: shock speed %.1f m/s vs c0 + s up = %.1f (%+.2f %%); particle velocity %.1f m/s vs "
                 "%.1f (%+.2f %%); internal energy %.0f J/kg vs up^2/2 = %.0f (%+.2f %%); worst energy error %.2e\n",

@@ -120,6 +120,78 @@ TEST(DeckErrors, CharactersBeyondAsciiInStringsAndCommentsAreFine) {
   }
 }
 
+// The InputError parse_deck throws for `deck`, which must throw one.
+InputError deck_error(const std::string& deck) {
+  try {
+    parse_deck("deck.toml", memory_reader({{"deck.toml", deck}}));
+  } catch (const InputError& error) {
+    return error;
+  }
+  ADD_FAILURE() << "no InputError";
+  return InputError("none");
+}
+
+// Every code point U+0080-U+FFFF but the surrogates, in UTF-8.
+std::string every_bmp_character_beyond_ascii() {
+  std::string text;
+  for (char32_t c = 0x80; c < 0x10000; ++c) {
+    if (c >= 0xD800 && c <= 0xDFFF) continue;
+    if (c < 0x800) {
+      text += static_cast<char>(0xC0 | (c >> 6));
+    } else {
+      text += static_cast<char>(0xE0 | (c >> 12));
+      text += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    }
+    text += static_cast<char>(0x80 | (c & 0x3F));
+  }
+  return text;
+}
+
+TEST(DeckErrors, EveryCharacterBeyondAsciiInAStringOrKeyComesBackAsWritten) {
+  // hvi hands toml++ 3.3 these characters moved to plane 16 (src/deck/toml_unicode.hpp) and moves
+  // them back: the unknown body name and the unknown quoted key must come back byte for byte.
+  const std::string all = every_bmp_character_beyond_ascii();
+  const std::string detonation = "\n[[detonation]]\npoint = [0, 0, 0]\nbody = ";
+  const std::string basic = "\"" + all + "\"", literal = "'" + all + "'", multi_line = "'''" + all + "'''";
+  for (const std::string& quoted : {basic, literal, multi_line}) {
+    const InputError error = deck_error(valid_deck_with(2, "end_time = 1e-5") + detonation + quoted + "\n");
+    EXPECT_NE(error.message().find(all), std::string::npos) << quoted.substr(0, 3);
+  }
+  const InputError error = deck_error(valid_deck_with(2, "\"caf\u00e9\u039a\" = 1"));
+  EXPECT_EQ(error.key(), "run.caf\u00e9\u039a") << error.what();
+}
+
+TEST(DeckErrors, CharacterBeyondAsciiAfterALineEndingBackslashIsKept) {
+  // toml++ 3.3 asks whether the first character after a line-ending backslash is whitespace, with
+  // undefined behaviour for U+00A1-U+0499 (tests/fuzz found it); TOML makes it the string's first.
+  const InputError error = deck_error(valid_deck_with(2, "end_time = 1e-5") +
+                                      "\n[[detonation]]\npoint = [0, 0, 0]\nbody = \"\"\"\\\n  caf\u00e9\"\"\"\n");
+  EXPECT_NE(error.message().find("'caf\u00e9'"), std::string::npos) << error.what();
+}
+
+TEST(DeckErrors, EscapedCharacterBeyondAsciiIsAnUnknownEscape) {
+  const InputError error = deck_error(valid_deck_with(2, "end_time = 1e-5") + "\ntitle = \"\"\"\\\u00e9\"\"\"\n");
+  EXPECT_EQ(error.where().line, 17) << error.what();
+  EXPECT_NE(error.message().find("escape"), std::string::npos) << error.what();
+  EXPECT_EQ(error.message().find('\xF4'), std::string::npos) << "a plane-16 character leaked: " << error.what();
+}
+
+TEST(DeckErrors, TextThatIsNotUtf8IsRefusedAtTheByte) {
+  // Latin-1 "é", an overlong '/', an encoded surrogate, a sequence cut short.
+  for (const std::string bad : {"\xE9", "\xC0\xAF", "\xED\xA0\x80", "\xE2\x82"})
+    expect_deck_error(valid_deck_with(2, "end_time = 1e-5 # " + bad),
+                      {"deck.toml", 2, 19, "", "the text is not UTF-8 here"});
+}
+
+TEST(DeckErrors, PlaneSixteenCharactersAreRefused) {
+  expect_deck_error(valid_deck_with(2, "end_time = 1e-5 # \xF4\x80\x80\x80"), {"deck.toml", 2, 19, "run.end_time", "plane 16"});
+}
+
+TEST(DeckErrors, AByteOrderMarkIsNotPartOfTheText) {
+  const std::string deck = "\xEF\xBB\xBF" + valid_deck_with(2, "end_time = 1e-5");
+  EXPECT_NO_THROW(parse_deck("deck.toml", memory_reader({{"deck.toml", deck}})));
+}
+
 TEST(DeckErrors, TomlSyntaxErrorInAHeaderNamesNoKey) {
   expect_deck_error(valid_deck_with(1, "[run"), {"deck.toml", 1, 5, "", "expected ']'"});
 }
