@@ -18,7 +18,7 @@ ranks=${1:-1}
 out=${2:-$root/out/plug_suspects}
 end_time=${END:-}
 speed=${SPEED:-}
-variants=${3:-"base no_thermal_pressure coupled elastic_surrogate viscous_hourglass assumed_strain no_rate_damage surrogate_no_damage"}
+variants=${3:-"base no_thermal_pressure coupled elastic_surrogate viscous_hourglass assumed_strain no_rate_damage surrogate_no_damage surrogate_no_heating"}
 hvi=${HVI:-$root/build/hvi}
 mkdir -p "$out" && out=$(cd "$out" && pwd)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
@@ -37,6 +37,7 @@ coupled=$(material mars300_coupled.toml -e '/^D5 = /a coupling = 0.3')
 elastic=$(material mars300_elastic.toml -e '/^\[strength\]/,/^strain_rate_ref/c [strength]\nkind = "elastic"' -e '/^\[damage\]/,$d')
 no_rate=$(material mars300_no_rate_damage.toml -e 's/^D4 = .*/D4 = 0/')
 no_damage=$(material mars300_no_damage.toml -e '/^\[damage\]/,$d')
+no_heating=$(material mars300_no_heating.toml -e 's/^taylor_quinney = .*/taylor_quinney = 0/')
 
 # deck NAME SPACING PLATE SURROGATE FEM: the study deck with its placeholders filled in.
 deck() {
@@ -57,6 +58,7 @@ for name in $variants; do
     assumed_strain) deck "$name" 0.75e-3 "$mars300" "$mars300" 'element = "assumed_strain"\nhourglass = { kind = "stiffness", coefficient = 0.005 }' ;;
     no_rate_damage) deck "$name" 0.75e-3 "$no_rate" "$mars300" "$stiffness" ;;
     surrogate_no_damage) deck "$name" 0.75e-3 "$mars300" "$no_damage" "$stiffness" ;;
+    surrogate_no_heating) deck "$name" 0.75e-3 "$mars300" "$no_heating" "$stiffness" ;;
     elastic_surrogate_fine) deck "$name" 0.5e-3 "$mars300" "$elastic" "$stiffness" ;;
     elastic_surrogate_assumed_strain) deck "$name" 0.75e-3 "$mars300" "$elastic" 'element = "assumed_strain"\nhourglass = { kind = "stiffness", coefficient = 0.005 }' ;;
     fine) deck fine 0.5e-3 "$mars300" "$mars300" "$stiffness" ;;
