@@ -1,5 +1,6 @@
 #include "toml_unicode.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -70,8 +71,8 @@ void append_utf8(std::string& out, char32_t c) {
 
 constexpr char32_t plane16 = 0x100000;
 
-// Calls visit(i, length, line, column) for every code point of valid UTF-8 text until it returns
-// true; returns that position, or line 0.
+// Calls visit(i, length) for each code point (a byte that starts no valid sequence counts as one)
+// until it returns true, and returns where that was, or line 0.
 template <typename Visit>
 TextPosition find_code_point(const std::string& text, Visit visit) {
   int line = 1, column = 0;
