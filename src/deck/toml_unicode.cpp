@@ -12,7 +12,7 @@ bool is_continuation(unsigned char byte) { return (byte & 0xC0) == 0x80; }
 
 // The length of the well-formed UTF-8 sequence at text[i] (RFC 3629 table 3-7: the second byte's
 // range excludes overlong forms, surrogates and code points past U+10FFFF), or 0.
-std::size_t sequence_length(const std::string& text, std::size_t i) {
+std::size_t sequence_length(std::string_view text, std::size_t i) {
   const auto byte = [&](std::size_t k) { return i + k < text.size() ? static_cast<unsigned char>(text[i + k]) : 0u; };
   const unsigned lead = byte(0);
   if (lead < 0x80) return 1;
@@ -33,7 +33,7 @@ std::size_t sequence_length(const std::string& text, std::size_t i) {
   }
   if (byte(1) < lo || byte(1) > hi) return 0;
   for (std::size_t k = 2; k < length; ++k)
-    if (!is_continuation(static_cast<unsigned char>(byte(k))) || byte(k) == 0) return 0;
+    if (!is_continuation(static_cast<unsigned char>(byte(k)))) return 0;
   return length;
 }
 
@@ -181,14 +181,13 @@ std::string shift_to_plane16(const std::string& text) {
 std::string shift_from_plane16(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  const std::string bytes(text);
-  for (std::size_t i = 0; i < bytes.size();) {
-    const std::size_t length = std::max<std::size_t>(sequence_length(bytes, i), 1);
-    const char32_t c = length == 4 ? decode(&bytes[i], length) : 0;
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t length = std::max<std::size_t>(sequence_length(text, i), 1);
+    const char32_t c = length == 4 ? decode(&text[i], length) : 0;
     if (c >= plane16)
       append_utf8(out, c - plane16);
     else
-      out.append(bytes, i, length);
+      out.append(text.substr(i, length));
     i += length;
   }
   return out;
