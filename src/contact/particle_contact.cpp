@@ -24,7 +24,7 @@ double contact_radius(const ParticleContactInput& in, const deck::ContactPair& p
 void cap_particle_contact_radii(const ParticleContactInput& in, std::span<double> cap) {
   std::fill(cap.begin(), cap.begin() + static_cast<std::ptrdiff_t>(in.n_owned), HUGE_VAL);
   const sph::NeighbourList& list = *in.list;
-  for (std::size_t a = 0; a < in.n_owned; ++a)
+  for (std::size_t a = 0; a < list.rows(); ++a)
     for (std::int32_t j = list.offsets[a]; j < list.offsets[a + 1]; ++j) {
       const std::size_t b = static_cast<std::size_t>(list.neighbours[j]);
       if (in.pair_of[in.body[a] * in.bodies + in.body[b]] < 0) continue;
@@ -34,7 +34,7 @@ void cap_particle_contact_radii(const ParticleContactInput& in, std::span<double
         d2 += r * r;
       }
       const double half = 0.5 * std::sqrt(d2);
-      cap[a] = std::min(cap[a], half);
+      if (a < in.n_owned) cap[a] = std::min(cap[a], half);
       if (b < in.n_owned) cap[b] = std::min(cap[b], half);
     }
 }
@@ -52,7 +52,8 @@ std::vector<ParticleOverlap> find_particle_overlaps(const ParticleContactInput& 
     weighted_spacing[row * pairs + pair] += w * in.spacing[other];
   };
   const sph::NeighbourList& list = *in.list;
-  for (std::size_t a = 0; a < in.n_owned; ++a)
+  for (const std::int32_t row : list.visit) {  // key order (neighbour_list.hpp): the same bits on any partition
+    const std::size_t a = static_cast<std::size_t>(row);
     for (std::int32_t j = list.offsets[a]; j < list.offsets[a + 1]; ++j) {
       const std::size_t b = static_cast<std::size_t>(list.neighbours[j]);
       const int pair = in.pair_of[in.body[a] * in.bodies + in.body[b]];
@@ -66,10 +67,11 @@ std::vector<ParticleOverlap> find_particle_overlaps(const ParticleContactInput& 
       add(b, a, pair, std::sqrt(d2));
       const double reach = uncapped_contact_radius(in, in.pairs[pair], a) + uncapped_contact_radius(in, in.pairs[pair], b);
       if (d2 < reach * reach) {
-        close[a * pairs + pair] = 1;
+        if (a < in.n_owned) close[a * pairs + pair] = 1;
         if (b < in.n_owned) close[b * pairs + pair] = 1;
       }
     }
+  }
   std::vector<ParticleOverlap> overlap(pairs);
   for (std::size_t a = 0; a < in.n_owned; ++a)
     for (std::size_t k = 0; k < pairs; ++k) {
@@ -90,8 +92,9 @@ ParticleContactResult calc_particle_contact_forces(const ParticleContactInput& i
   ParticleContactResult result;
   result.pair_force.assign(in.pairs.size(), {0, 0, 0});
   const sph::NeighbourList& list = *in.list;
-  std::vector<double> stiffness_sum(in.n_owned, 0.0);
-  for (std::size_t a = 0; a < in.n_owned; ++a) {
+  std::vector<double> stiffness_sum(in.position.size() / 3, 0.0);  // rows >= n_owned: scratch
+  for (const std::int32_t row : list.visit) {  // key order (neighbour_list.hpp): the same bits on any partition
+    const std::size_t a = static_cast<std::size_t>(row);
     if (in.failed[a] == sph::Removed) continue;  // failed particles still touch, in compression
     for (std::int32_t j = list.offsets[a]; j < list.offsets[a + 1]; ++j) {
       const std::size_t b = static_cast<std::size_t>(list.neighbours[j]);
@@ -119,7 +122,7 @@ ParticleContactResult calc_particle_contact_forces(const ParticleContactInput& i
       }
       const double fn = std::max(0.0, k * (reach - d) - pair.damping * 2.0 * std::sqrt(k * m_star) * vn);
       stiffness_sum[a] += k;
-      if (b < in.n_owned) stiffness_sum[b] += k;
+      stiffness_sum[b] += k;
       if (fn <= 0.0) continue;
       ++result.touching;
       double f[3];
@@ -144,7 +147,7 @@ ParticleContactResult calc_particle_contact_forces(const ParticleContactInput& i
       // ghost's rank, which adds its own owned side).
       const bool a_first = in.body[a] == pair.first;
       for (int c = 0; c < 3; ++c) {
-        if (a_first) result.pair_force[p][c] += f[c];
+        if (a_first && a < in.n_owned) result.pair_force[p][c] += f[c];
         if (!a_first && b < in.n_owned) result.pair_force[p][c] -= f[c];
       }
     }

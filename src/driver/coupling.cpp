@@ -95,7 +95,7 @@ void Simulation::calc_particle_contact_forces() {
   in.pairs = particle_pairs_;
   in.dt_kick = longest_kick();
   particle_contact_force_.assign(3 * p.n_total(), 0.0);
-  if (contact_list_.offsets.size() != p.n_owned + 1) {  // no list yet: no SPH pass ran
+  if (contact_list_.rows() != p.n_total()) {  // no list yet: no SPH pass ran
     particle_contact_ = {};
     return;
   }

@@ -129,7 +129,6 @@ void Simulation::update_pair_activity() {
     in.position = p.f64(p.col.position);
     in.spacing = p.f64(p.col.spacing);
     in.failed = failed;
-    in.n_owned = p.n_owned;
     in.list = &list_;
     in.visibility = model_.sph.failure_visibility;
     in.failed_carry_compression = !total_lagrangian() && sph::pair_form(model_.sph) != sph::PairForm::Fluid;

@@ -136,14 +136,14 @@ void Simulation::rebuild() {
     // Bonds join a body's own particles; the contact candidates come from the current positions.
     if (!particle_pairs_.empty()) {
       sph::NeighbourList current;
-      sph::build_neighbour_list(p.f64(p.col.position), p.f64(p.col.smoothing_length), p.n_owned, support_, skin_,
-                                current);
+      sph::build_neighbour_list(p.f64(p.col.position), p.f64(p.col.smoothing_length), p.id(), p.n_owned, support_,
+                                skin_, current);
       sph::route_pairs(p.i32(p.col.body), pair_route_, static_cast<int>(model_.bodies.size()), current,
                        contact_list_);
     }
   } else {
-    sph::build_neighbour_list(p.f64(p.col.position), p.f64(p.col.smoothing_length), p.n_owned, support_, skin_,
-                              list_);
+    sph::build_neighbour_list(p.f64(p.col.position), p.f64(p.col.smoothing_length), p.id(), p.n_owned, support_,
+                              skin_, list_);
     // Pairs of bodies in penalty contact (or none) leave the SPH sums, and so the kernel correction.
     if (routes_pairs())
       sph::route_pairs(p.i32(p.col.body), pair_route_, static_cast<int>(model_.bodies.size()), list_, contact_list_);

@@ -21,8 +21,8 @@ namespace hvi::driver {
 
 void Simulation::rebuild_reference_list() {
   sph::ParticleSet& p = particles_;
-  sph::build_neighbour_list(p.f64(p.col.initial_position), p.f64(p.col.initial_smoothing_length), p.n_owned,
-                            support_, 0.0, list_);
+  sph::build_neighbour_list(p.f64(p.col.initial_position), p.f64(p.col.initial_smoothing_length), p.id(),
+                            p.n_owned, support_, 0.0, list_);
   sph::keep_pairs_within_groups(p.i32(p.col.body), list_);
   // The bonds never change, but the halo holding them is rebuilt when particles have moved by half
   // the skin (needs_rebuild).
@@ -34,10 +34,10 @@ void Simulation::rebuild_reference_list() {
 
 double Simulation::longest_bond() const {
   const sph::ParticleSet& p = particles_;
-  if (list_.offsets.size() != p.n_owned + 1) return 0.0;  // before the first list
+  if (list_.rows() != p.n_total()) return 0.0;  // before the first list
   const auto x = p.f64(p.col.position);
   double longest2 = 0.0;
-  for (std::size_t a = 0; a < p.n_owned; ++a)
+  for (std::size_t a = 0; a < list_.rows(); ++a)
     for (std::int32_t k = list_.offsets[a]; k < list_.offsets[a + 1]; ++k) {
       if (!pair_active_.empty() && !pair_active_[k]) continue;
       const std::int32_t b = list_.neighbours[k];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace hvi::sph {
 
@@ -66,23 +67,33 @@ CellGrid make_grid(std::span<const double> x, std::size_t n, double reach) {
 
 }  // namespace
 
-void build_neighbour_list(std::span<const double> x, std::span<const double> h, std::size_t n_owned,
-                          double support, double skin, NeighbourList& list) {
+void build_neighbour_list(std::span<const double> x, std::span<const double> h, std::span<const std::uint64_t> key,
+                          std::size_t n_owned, double support, double skin, NeighbourList& list) {
   const std::size_t n_total = h.size();
+  const auto key_of = [&](std::size_t row) { return key.empty() ? std::uint64_t{row} : key[row]; };
   list.support = support;
   list.skin = skin;
-  list.offsets.assign(n_owned + 1, 0);
+  list.offsets.assign(n_total + 1, 0);
   list.neighbours.clear();
+  list.visit.resize(n_total);
+  for (std::size_t a = 0; a < n_total; ++a) list.visit[a] = static_cast<std::int32_t>(a);
+  if (!key.empty())
+    std::sort(list.visit.begin(), list.visit.end(), [&](std::int32_t a, std::int32_t b) { return key[a] < key[b]; });
   if (n_owned == 0) return;
 
   const double h_max = *std::max_element(h.begin(), h.end());
   const CellGrid grid = make_grid(x, n_total, support * h_max + skin);
   const int s = grid.stencil;
   list.neighbours.reserve(n_owned * 40);
-  for (std::size_t a = 0; a < n_owned; ++a) {
+  std::vector<std::pair<std::uint64_t, std::int32_t>> found;  // (key, row) of one row's pairs
+  for (std::size_t a = 0; a < n_total; ++a) {
+    // A ghost row lists its pairs with owned rows only: ghost-ghost pairs are another rank's.
+    const bool owned = a < n_owned;
+    const std::uint64_t key_a = key_of(a);
     const double* xa = &x[3 * a];
     const double ha = h[a];
     const std::int64_t ci = grid.coordinate(xa[0], 0), cj = grid.coordinate(xa[1], 1), ck = grid.coordinate(xa[2], 2);
+    found.clear();
     for (std::int64_t k = std::max<std::int64_t>(ck - s, 0); k <= std::min(ck + s, grid.dims[2] - 1); ++k)
       for (std::int64_t j = std::max<std::int64_t>(cj - s, 0); j <= std::min(cj + s, grid.dims[1] - 1); ++j) {
         // The cells of one row of the stencil are contiguous in `rows`.
@@ -90,13 +101,17 @@ void build_neighbour_list(std::span<const double> x, std::span<const double> h, 
         const std::int64_t last = grid.index(std::min(ci + s, grid.dims[0] - 1), j, k);
         for (std::int32_t r = grid.cell_start[first]; r < grid.cell_start[last + 1]; ++r) {
           const std::int32_t b = grid.rows[r];
-          if (static_cast<std::size_t>(b) < n_owned && static_cast<std::size_t>(b) <= a) continue;
+          if (!owned && static_cast<std::size_t>(b) >= n_owned) continue;
+          const std::uint64_t key_b = key_of(static_cast<std::size_t>(b));
+          if (key_b <= key_a) continue;
           const double* xb = &x[3 * b];
           const double dx = xa[0] - xb[0], dy = xa[1] - xb[1], dz = xa[2] - xb[2];
           const double reach = 0.5 * support * (ha + h[b]) + skin;
-          if (dx * dx + dy * dy + dz * dz < reach * reach) list.neighbours.push_back(b);
+          if (dx * dx + dy * dy + dz * dz < reach * reach) found.emplace_back(key_b, b);
         }
       }
+    std::sort(found.begin(), found.end());
+    for (const auto& entry : found) list.neighbours.push_back(entry.second);
     list.offsets[a + 1] = static_cast<std::int32_t>(list.neighbours.size());
   }
 }
@@ -118,6 +133,7 @@ void route_pairs(std::span<const std::int32_t> group, std::span<const PairRoute>
                  NeighbourList& list, NeighbourList& moved) {
   moved.support = list.support;
   moved.skin = list.skin;
+  moved.visit = list.visit;
   moved.offsets.assign(list.offsets.size(), 0);
   moved.neighbours.clear();
   std::size_t kept = 0;

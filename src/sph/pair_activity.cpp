@@ -34,42 +34,47 @@ std::uint8_t pair_sides(std::uint8_t a, std::uint8_t b, bool failed_carry_compre
 
 std::size_t compute_pair_activity(const PairActivityInput& in, std::vector<std::uint8_t>& active) {
   const NeighbourList& list = *in.list;
+  const std::size_t rows = list.rows();
   active.assign(list.pair_count(), kPairFull);
   std::size_t reduced = 0;
   const auto failed = in.failed;
-  for (std::size_t a = 0; a < in.n_owned; ++a)
+  for (std::size_t a = 0; a < rows; ++a)
     for (std::int32_t k = list.offsets[a]; k < list.offsets[a + 1]; ++k) {
       active[k] = pair_sides(failed[a], failed[list.neighbours[k]], in.failed_carry_compression);
       if (active[k] != kPairFull) ++reduced;
     }
   if (!in.visibility) return reduced;
 
-  // The failed neighbours of every owned row, from the half list seen from both ends (complete for
-  // owned rows: each of their pairs is listed under one of the two). Only pairs of two intact
-  // particles can be hidden: a pair with a failed end already carries compression only.
-  std::vector<std::vector<std::int32_t>> failed_near(in.n_owned);
-  for (std::size_t a = 0; a < in.n_owned; ++a)
+  // The failed neighbours of every row, from the half list seen from both ends: complete for owned
+  // rows (each of their pairs is listed under one of the two ends), and for a ghost row its failed
+  // owned neighbours. Only pairs of two intact particles can be hidden: a pair with a failed end
+  // already carries compression only. A pair looks past the failed neighbours of either end: a
+  // blocker lies between the two, so it is a neighbour of the owned end too, and the decision is the
+  // same on any partition.
+  std::vector<std::vector<std::int32_t>> failed_near(rows);
+  for (std::size_t a = 0; a < rows; ++a)
     for (std::int32_t k = list.offsets[a]; k < list.offsets[a + 1]; ++k) {
       const std::int32_t b = list.neighbours[k];
       if (failed[b]) failed_near[a].push_back(b);
-      if (failed[a] && static_cast<std::size_t>(b) < in.n_owned) failed_near[b].push_back(static_cast<std::int32_t>(a));
+      if (failed[a]) failed_near[b].push_back(static_cast<std::int32_t>(a));
     }
   const double* x = in.position.data();
-  for (std::size_t a = 0; a < in.n_owned; ++a) {
-    if (failed_near[a].empty()) continue;
+  const auto hidden_by = [&](std::size_t a, std::size_t c, std::span<const std::int32_t> blockers) {
+    for (const std::int32_t b : blockers) {
+      const double r = 0.5 * in.spacing[b];
+      if (in_shadow(&x[3 * a], &x[3 * b], r, &x[3 * c]) || in_shadow(&x[3 * c], &x[3 * b], r, &x[3 * a])) return true;
+    }
+    return false;
+  };
+  for (std::size_t a = 0; a < rows; ++a)
     for (std::int32_t k = list.offsets[a]; k < list.offsets[a + 1]; ++k) {
-      const std::int32_t c = list.neighbours[k];
+      const std::size_t c = static_cast<std::size_t>(list.neighbours[k]);
       if (failed[a] != Intact || failed[c] != Intact) continue;
-      for (const std::int32_t b : failed_near[a]) {
-        const double r = 0.5 * in.spacing[b];
-        if (in_shadow(&x[3 * a], &x[3 * b], r, &x[3 * c]) || in_shadow(&x[3 * c], &x[3 * b], r, &x[3 * a])) {
-          active[k] = kPairCut;
-          ++reduced;
-          break;
-        }
+      if (hidden_by(a, c, failed_near[a]) || hidden_by(a, c, failed_near[c])) {
+        active[k] = kPairCut;
+        ++reduced;
       }
     }
-  }
   return reduced;
 }
 

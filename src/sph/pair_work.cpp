@@ -37,7 +37,8 @@ void calc_pair_work_for_particles(PairForm form, const PairWorkInput& in, double
   double* e2 = out.second.data();
   std::fill(out.first.begin(), out.first.end(), 0.0);
   std::fill(out.second.begin(), out.second.end(), 0.0);
-  for (std::size_t a = 0; a < kin.n_owned; ++a) {
+  for (const std::int32_t row : kin.list->visit) {  // key order, ghosts too (neighbour_list.hpp)
+    const std::size_t a = static_cast<std::size_t>(row);
     double sum1 = 0.0, sum2 = 0.0;
     const double* va = kv + 6 * a;
     for (std::int32_t k = offsets[a]; k < offsets[a + 1]; ++k) {

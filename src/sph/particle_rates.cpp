@@ -53,7 +53,10 @@ void velocity_gradient_loop(const KinematicsInput& in, double* T, double* M) {
   const std::uint8_t* active = in.pair_active.empty() ? nullptr : in.pair_active.data();
   const std::uint8_t* solid = in.solid.empty() ? nullptr : in.solid.data();
   constexpr double reach = Kernel::support;
-  for (std::size_t a = 0; a < in.n_owned; ++a) {
+  // Every row in key order, ghosts too (neighbour_list.hpp): the sums have the same bits on any
+  // partition.
+  for (const std::int32_t row : in.list->visit) {
+    const std::size_t a = static_cast<std::size_t>(row);
     const double xa = x[3 * a], ya = x[3 * a + 1], za = x[3 * a + 2];
     const double vxa = v[3 * a], vya = v[3 * a + 1], vza = v[3 * a + 2];
     const double ha = h[a];
@@ -152,7 +155,8 @@ void force_loop(const ForceInput& in, const ForceOutput& out) {
   const double alpha = in.viscosity.alpha, beta = in.viscosity.beta, eps = in.viscosity.eps;
   const double* limiter = in.viscosity_switch.empty() ? nullptr : in.viscosity_switch.data();
   constexpr double reach = Kernel::support;
-  for (std::size_t a = 0; a < kin.n_owned; ++a) {
+  for (const std::int32_t row : kin.list->visit) {  // key order, ghosts too (neighbour_list.hpp)
+    const std::size_t a = static_cast<std::size_t>(row);
     const double xa = x[3 * a], ya = x[3 * a + 1], za = x[3 * a + 2];
     const double vxa = v[3 * a], vya = v[3 * a + 1], vza = v[3 * a + 2];
     const double ha = h[a], ma = m[a], rhoa = rho[a], ca = c[a];

@@ -1,5 +1,5 @@
 // Restart equivalence (issue: "2N steps equal N steps + restart + N steps, also restarting on
-// another rank count, to 1e-12"): hvi run to step 2N, against hvi run to step N followed by a
+// another rank count, to 1e-12"; since SPH sums are added in key order, bit for bit): hvi run to step 2N, against hvi run to step N followed by a
 // restart from its final checkpoint to step 2N, on all ranks and on rank 0 alone (other rank count),
 // and a first half on rank 0 alone restarted on all ranks. The final field outputs are compared by
 // particle id. The deck changes max_steps on restart, as [run] may. Both SPH energy updates: the
@@ -49,8 +49,8 @@ void expect_same(const std::string& a, const std::string& b) {
   ASSERT_EQ(x.id, y.id);
   const double dx = hvi::test::relative_l2(x.position, y.position);
   const double dv = hvi::test::relative_l2(x.velocity, y.velocity);
-  EXPECT_LT(dx, 1e-12) << a << " vs " << b;
-  EXPECT_LT(dv, 1e-12) << a << " vs " << b;
+  EXPECT_TRUE(hvi::test::same_bits(x.position, y.position)) << a << " vs " << b << ": positions, relative L2 " << dx;
+  EXPECT_TRUE(hvi::test::same_bits(x.velocity, y.velocity)) << a << " vs " << b << ": velocities, relative L2 " << dv;
   std::printf("%s vs %s: position %.2e velocity %.2e\n", a.c_str(), b.c_str(), dx, dv);
 }
 

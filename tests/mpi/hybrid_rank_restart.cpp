@@ -4,9 +4,9 @@
 // threshold that repartitions and migrates particles, tied ones among them. It exercises the
 // particle penalty contact (sphere on core), the particle-to-segment contact (sphere on ring) and
 // the ties, across the partition. 120 steps (2.8 us; the first release at step 43):
-//   - the same on 1, 2 and 3 ranks: particle and node positions and velocities, matched by id, to
-//     a relative L2 of 1e-12;
-//   - 60 steps, a restart (on this rank count and on 1 rank), 60 more: the same to 1e-12, the ties
+//   - the same on 1, 2 and 3 ranks: particle and node positions and velocities, matched by id, bit
+//     for bit (SPH sums in key order, nodal sums in element order, tie reactions in slave order);
+//   - 60 steps, a restart (on this rank count and on 1 rank), 60 more: the same bits, the ties
 //     coming from the checkpoint;
 //   - particles were released (31; the count goes through the checkpoint), and every tied particle
 //     sits on its face (1e-12 m).
@@ -49,13 +49,13 @@ shape = { kind = "hybrid_plate", size = [0.03, 0.03], thickness = 0.006, core_ra
 
 constexpr int kSteps = 120;
 
-void expect_close(const hvi::test::GatheredState& a, const hvi::test::GatheredState& b, const std::string& what) {
+void expect_same(const hvi::test::GatheredState& a, const hvi::test::GatheredState& b, const std::string& what) {
   ASSERT_EQ(a.id, b.id) << what;
   ASSERT_FALSE(a.id.empty()) << what;
   const double dx = hvi::test::relative_l2(a.position, b.position), dv = hvi::test::relative_l2(a.velocity, b.velocity);
   std::printf("%s: position %.2e velocity %.2e\n", what.c_str(), dx, dv);
-  EXPECT_LT(dx, 1e-12) << what;
-  EXPECT_LT(dv, 1e-12) << what;
+  EXPECT_TRUE(hvi::test::same_bits(a.position, b.position)) << what << ": positions, relative L2 " << dx;
+  EXPECT_TRUE(hvi::test::same_bits(a.velocity, b.velocity)) << what << ": velocities, relative L2 " << dv;
 }
 
 std::int64_t released(const std::string& dir) {
@@ -85,8 +85,8 @@ TEST(HybridRankRestart, SameOnAnyRankCountAndThroughARestart) {
     const auto particles = hvi::test::read_output(reference), nodes = hvi::test::read_mesh_output(reference);
     for (const char* run : {"straight", "split", "other_count"}) {
       const std::string file = hvi::test::last_output(dir + "/" + run);
-      expect_close(hvi::test::read_output(file), particles, std::string(run) + " particles");
-      expect_close(hvi::test::read_mesh_output(file), nodes, std::string(run) + " nodes");
+      expect_same(hvi::test::read_output(file), particles, std::string(run) + " particles");
+      expect_same(hvi::test::read_mesh_output(file), nodes, std::string(run) + " nodes");
     }
     const std::int64_t count = released(dir + "/straight");
     std::printf("%lld tied particles released\n", static_cast<long long>(count));

@@ -117,11 +117,14 @@ TEST(SphCompatibleEnergy, DetonationKeepsTheBooksToRoundOff) {
 TEST(SphCompatibleEnergy, SameAnswerOnOneRank) {
   const Books parallel = run(kCollision, "compatible", "collision_equal", MPI_COMM_WORLD);
   if (hvi::test::comm_rank() == 0) {
-    const Books serial = run(kCollision, "compatible", "collision_serial", MPI_COMM_SELF);
+    // Named by the test's rank count: the np1 and np2 variants of this test may run at once.
+    const Books serial =
+        run(kCollision, "compatible", "collision_serial_of" + std::to_string(hvi::test::comm_size()), MPI_COMM_SELF);
     ASSERT_EQ(parallel.state.id, serial.state.id);
-    EXPECT_LT(hvi::test::relative_l2(parallel.state.position, serial.state.position), 1e-12);
-    EXPECT_LT(hvi::test::relative_l2(parallel.state.velocity, serial.state.velocity), 1e-10);
-    EXPECT_NEAR(parallel.internal, serial.internal, 1e-10 * serial.internal);
+    EXPECT_TRUE(hvi::test::same_bits(parallel.state.position, serial.state.position));
+    EXPECT_TRUE(hvi::test::same_bits(parallel.state.velocity, serial.state.velocity));
+    // A sum over the ranks, added in another order.
+    EXPECT_NEAR(parallel.internal, serial.internal, 1e-13 * serial.internal);
   }
   MPI_Barrier(MPI_COMM_WORLD);
 }

@@ -1,6 +1,7 @@
 #include "test_support.hpp"
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -82,9 +83,6 @@ deck::Model parse_deck_text(const std::string& dir, const std::string& name, con
   return deck::parse_deck(path, deck::local_file_reader(), options);
 }
 
-namespace {
-
-// Rows [0, n) of ids, positions and velocities gathered on rank 0, sorted by id.
 GatheredState gather_rows(MPI_Comm comm, std::size_t n_owned, std::span<const std::uint64_t> id,
                           std::span<const double> position, std::span<const double> velocity) {
   const int n = static_cast<int>(n_owned);
@@ -125,8 +123,6 @@ GatheredState gather_rows(MPI_Comm comm, std::size_t n_owned, std::span<const st
   return state;
 }
 
-}  // namespace
-
 GatheredState gather_state(const driver::Simulation& sim) {
   const sph::ParticleSet& p = sim.particles();
   return gather_rows(sim.comm(), p.n_owned, p.id(), p.f64(p.col.position), p.f64(p.col.velocity));
@@ -145,6 +141,10 @@ double relative_l2(const std::vector<double>& a, const std::vector<double>& b) {
     norm += b[i] * b[i];
   }
   return std::sqrt(diff) / std::sqrt(norm);
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
 }  // namespace hvi::test

@@ -25,6 +25,7 @@ void write_text_file(const std::string& path, const std::string& text, MPI_Comm 
 }  // namespace hvi::test
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "hvi/deck/model.hpp"
@@ -46,6 +47,10 @@ struct GatheredState {
   std::vector<double> velocity;  // [3 N], half-step velocities
 };
 GatheredState gather_state(const driver::Simulation& sim);
+// Rows [0, n_owned) of ids and two [3 n] columns gathered on rank 0 of comm, sorted by id (as
+// position and velocity). Collective.
+GatheredState gather_rows(MPI_Comm comm, std::size_t n_owned, std::span<const std::uint64_t> id,
+                          std::span<const double> position, std::span<const double> velocity);
 // The same for the FE nodes (half-step velocities); the simulation must have a mesh.
 GatheredState gather_nodes(const driver::Simulation& sim);
 
@@ -56,6 +61,8 @@ double largest_tie_separation(const driver::Simulation& sim, std::int64_t* tied 
 
 // sqrt(sum (a-b)^2) / sqrt(sum b^2)
 double relative_l2(const std::vector<double>& a, const std::vector<double>& b);
+// The same length and the same bits in every entry (0.0 and -0.0 differ, NaNs may match).
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b);
 
 }  // namespace hvi::test
 

@@ -36,12 +36,11 @@ struct Cloud {
 std::map<std::pair<int, int>, std::uint8_t> pair_flags(const Cloud& c, std::size_t n_owned, bool visibility,
                                                        bool failed_carry_compression = true) {
   NeighbourList list;
-  hvi::sph::build_neighbour_list(c.x, c.h, n_owned, 2.0, 0.3, list);
+  hvi::sph::build_neighbour_list(c.x, c.h, {}, n_owned, 2.0, 0.3, list);
   hvi::sph::PairActivityInput in;
   in.position = c.x;
   in.spacing = c.spacing;
   in.failed = c.failed;
-  in.n_owned = n_owned;
   in.list = &list;
   in.visibility = visibility;
   in.failed_carry_compression = failed_carry_compression;

@@ -39,7 +39,7 @@ struct BlockRates {
   BlockRates() : block(hvi::test::make_lattice_block(kN, kDx, kH, kRho)) {
     const std::size_t n = block.size();
     // A skin, so that the list also holds pairs beyond the kernel support which the loops must skip.
-    hvi::sph::build_neighbour_list(block.position, block.smoothing_length, n, 2.0, 0.3 * kH, list);
+    hvi::sph::build_neighbour_list(block.position, block.smoothing_length, {}, n, 2.0, 0.3 * kH, list);
     velocity.assign(3 * n, 0.0);
     L.assign(9 * n, 0.0);
     B.assign(6 * n, 0.0);
@@ -134,7 +134,7 @@ TEST(SphParticleRates, CorrectedGradientIsExactOnAnIrregularCloud) {
     rates.block.density[a] *= 1.0 + 0.1 * u(gen);
     rates.block.smoothing_length[a] *= 1.0 + 0.1 * u(gen);
   }
-  hvi::sph::build_neighbour_list(rates.block.position, rates.block.smoothing_length, rates.size(), 2.0, 0.3 * kH,
+  hvi::sph::build_neighbour_list(rates.block.position, rates.block.smoothing_length, {}, rates.size(), 2.0, 0.3 * kH,
                                  rates.list);
   set_linear_velocity(rates, kA, kOffset);
   rates.velocity_gradient(PairForm::Corrected);
@@ -207,7 +207,9 @@ TEST(SphParticleRates, FluidSlidingAlongASolidDoesNotShearIt) {
   for (const PairForm form : {PairForm::Corrected, PairForm::Plain}) {
     rates.velocity_gradient(form);
     for (std::size_t a = 0; a < rates.size(); ++a)
-      if (rates.solid[a]) ASSERT_EQ(rates.gradient_of(a).norm(), 0.0) << "solid particle " << a;
+      if (rates.solid[a]) {
+        ASSERT_EQ(rates.gradient_of(a).norm(), 0.0) << "solid particle " << a;
+      }
     EXPECT_GT(std::abs(rates.gradient_of(bottom_fluid)(0, 2)), 1e4);
   }
   const std::vector<std::uint8_t> mask = rates.solid;
@@ -368,7 +370,7 @@ TEST(SphParticleRates, ChainKeepsTheGradientAlongItExact) {
     v[3 * i + 1] = -40.0 * x[3 * i];    // dv_y/dx = -40 1/s
   }
   hvi::sph::NeighbourList list;
-  hvi::sph::build_neighbour_list(x, h, n, 2.0, 0.0, list);
+  hvi::sph::build_neighbour_list(x, h, {}, n, 2.0, 0.0, list);
   hvi::sph::KinematicsInput in;
   in.position = x;
   in.velocity = v;
@@ -494,7 +496,10 @@ TEST(SphPairWork, IsMinusThePairForcesPowerAtTheKickVelocities) {
           scale += std::abs(m * rates.acceleration[3 * a + c]) * 40.0 * (tau1 + tau2);
         }
       }
-      ASSERT_GT(std::abs(power1 * tau1), 1e-3 * scale);
+      // Random kick velocities make the net power a random-walk sum, 1e-3 to 1e-2 of `scale` (which
+      // of the pairs the one-sided pattern hits depends on the list's order): far above the 1e-12
+      // the checks below ask for.
+      ASSERT_GT(std::abs(power1 * tau1), 1e-4 * scale);
       EXPECT_LT(std::abs(work1 + tau1 * power1), 1e-12 * scale) << "form " << int(form) << " one-sided " << one_sided;
       EXPECT_LT(std::abs(work2 + tau2 * power2), 1e-12 * scale) << "form " << int(form) << " one-sided " << one_sided;
     }

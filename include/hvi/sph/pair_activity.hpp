@@ -40,7 +40,6 @@ struct PairActivityInput {
   std::span<const double> position;        // [3 n_total]
   std::span<const double> spacing;         // [n_total]: a failed particle's shadow has radius spacing/2
   std::span<const std::uint8_t> failed;    // [n_total]
-  std::size_t n_owned = 0;
   const NeighbourList* list = nullptr;
   bool visibility = false;
   // false (the total-Lagrangian and fluid forms): any failed particle is cut from its pairs.
