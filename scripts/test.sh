@@ -1,8 +1,15 @@
 #!/usr/bin/env bash
-# Builds hvi if needed (an up-to-date build is a no-op) and runs the whole test suite with ctest:
-# unit tests, MPI tests on their declared rank counts and the integration tests of the hvi
-# executable. Exit code: ctest's. Extra arguments go to ctest, e.g. scripts/test.sh -R integration
-# or scripts/test.sh -L mpi.
+# Builds hvi if needed (an up-to-date build is a no-op) and runs the test suite as CI does:
+#   1. the Release build (scripts/build.sh) with ctest: the unit tests, the MPI tests on 3 ranks
+#      and the integration tests of the hvi executable;
+#   2. the AddressSanitizer + UndefinedBehaviorSanitizer build (scripts/sanitize.sh,
+#      build-sanitize/): the unit tests and every MPI test on 2 ranks. A sanitizer report fails
+#      its test.
+# Every MPI test declares 2 ranks among its counts; its 1-rank variant (the same checks, serial)
+# runs with `scripts/test.sh -L np1`, or all of them with `scripts/test.sh -L mpi`. Both builds in
+# CI's 40 minutes need this split (docs/reliability.md "Sanitizers").
+# Extra arguments run only the Release ctest with them, e.g. scripts/test.sh -R integration.
+# Exit code: 0 when both parts pass, else the first failing part's.
 #
 # Usage: scripts/test.sh [CTEST OPTIONS...]
 set -uo pipefail
@@ -16,5 +23,18 @@ build=${HVI_BUILD_DIR:-$root/build}
 # has cores.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 
-cd "$build" || exit 1
-ctest --output-on-failure --parallel "$(nproc)" "$@"
+if (($#)); then
+  cd "$build" && ctest --output-on-failure --parallel "$(nproc)" "$@"
+  exit $?
+fi
+
+start=$SECONDS
+(cd "$build" && ctest --output-on-failure --parallel "$(nproc)" -LE 'np1|np2')
+status=$?
+echo "test: Release unit, 3-rank MPI and integration tests exit $status after $((SECONDS - start)) s"
+start=$SECONDS
+"$root/scripts/sanitize.sh" -L 'unit|np2'
+sanitized=$?
+echo "test: sanitized unit and 2-rank MPI tests exit $sanitized after $((SECONDS - start)) s (build included)"
+((status == 0)) && status=$sanitized
+exit $status

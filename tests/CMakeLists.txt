@@ -17,6 +17,9 @@ target_compile_definitions(hvi_test_main PUBLIC HVI_TEST_DATA="${CMAKE_CURRENT_S
 file(GLOB HVI_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(hvi_unit_tests ${HVI_UNIT_SOURCES})
 target_link_libraries(hvi_unit_tests PRIVATE hvi_test_main)
+# Each test file keeps its own helpers (fixtures, constants) in an anonymous namespace, with names
+# that other test files use too: no unity build here (CMAKE_UNITY_BUILD, scripts/sanitize.sh).
+set_target_properties(hvi_unit_tests PROPERTIES UNITY_BUILD OFF)
 add_test(NAME unit COMMAND hvi_unit_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(unit PROPERTIES ENVIRONMENT "${HVI_TEST_ENV}" LABELS unit TIMEOUT 900)
 

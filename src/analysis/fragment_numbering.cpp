@@ -30,15 +30,15 @@ class FixedPoint {
   double factor_ = 1.0;
 };
 
-enum Sum { kMass, kMomentX, kMomentY, kMomentZ, kMomentumX, kMomentumY, kMomentumZ, kSums };
+enum Sum { kSumMass, kSumMomentX, kSumMomentY, kSumMomentZ, kSumMomentumX, kSumMomentumY, kSumMomentumZ, kSumCount };
 
 struct ClusterSums {
   std::uint64_t label = 0;
   std::int64_t particles = 0;
-  Fixed sum[kSums] = {};
+  Fixed sum[kSumCount] = {};
   void add(const ClusterSums& other) {
     particles += other.particles;
-    for (int k = 0; k < kSums; ++k) sum[k] += other.sum[k];
+    for (int k = 0; k < kSumCount; ++k) sum[k] += other.sum[k];
   }
 };
 
@@ -107,13 +107,13 @@ FragmentRow table_row(std::int64_t id, const ClusterSums& s, const FixedPoint& m
   FragmentRow row;
   row.fragment = id;
   row.particles = s.particles;
-  row.mass = mass.decode(s.sum[kMass]);
-  row.x = moment.decode(s.sum[kMomentX]) / row.mass;
-  row.y = moment.decode(s.sum[kMomentY]) / row.mass;
-  row.z = moment.decode(s.sum[kMomentZ]) / row.mass;
-  row.vx = momentum.decode(s.sum[kMomentumX]) / row.mass;
-  row.vy = momentum.decode(s.sum[kMomentumY]) / row.mass;
-  row.vz = momentum.decode(s.sum[kMomentumZ]) / row.mass;
+  row.mass = mass.decode(s.sum[kSumMass]);
+  row.x = moment.decode(s.sum[kSumMomentX]) / row.mass;
+  row.y = moment.decode(s.sum[kSumMomentY]) / row.mass;
+  row.z = moment.decode(s.sum[kSumMomentZ]) / row.mass;
+  row.vx = momentum.decode(s.sum[kSumMomentumX]) / row.mass;
+  row.vy = momentum.decode(s.sum[kSumMomentumY]) / row.mass;
+  row.vz = momentum.decode(s.sum[kSumMomentumZ]) / row.mass;
   const double v2 = row.vx * row.vx + row.vy * row.vy + row.vz * row.vz;
   row.speed = std::sqrt(v2);
   row.kinetic_energy = 0.5 * row.mass * v2;
@@ -156,10 +156,10 @@ FragmentResult number_fragments(const PointSet& points, std::span<const std::int
     }
     const double m = points.mass[r];
     ++sums->particles;
-    sums->sum[kMass] += mass_scale.encode(m);
+    sums->sum[kSumMass] += mass_scale.encode(m);
     for (int k = 0; k < 3; ++k) {
-      sums->sum[kMomentX + k] += moment_scale.encode(m * points.position[3 * r + k]);
-      if (moving) sums->sum[kMomentumX + k] += momentum_scale.encode(m * points.velocity[3 * r + k]);
+      sums->sum[kSumMomentX + k] += moment_scale.encode(m * points.position[3 * r + k]);
+      if (moving) sums->sum[kSumMomentumX + k] += momentum_scale.encode(m * points.velocity[3 * r + k]);
     }
   }
 
@@ -210,7 +210,7 @@ FragmentResult number_fragments(const PointSet& points, std::span<const std::int
     std::vector<std::int32_t> order(all.size());
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
-      if (all[a].sum[kMass] != all[b].sum[kMass]) return all[a].sum[kMass] > all[b].sum[kMass];
+      if (all[a].sum[kSumMass] != all[b].sum[kSumMass]) return all[a].sum[kSumMass] > all[b].sum[kSumMass];
       return all[a].label < all[b].label;
     });
     ClusterSums total, dust_total;
@@ -225,8 +225,8 @@ FragmentResult number_fragments(const PointSet& points, std::span<const std::int
     result.fragments = static_cast<std::int64_t>(all.size());
     result.particles = total.particles;
     result.dust_particles = dust_total.particles;
-    result.total_mass = mass_scale.decode(total.sum[kMass]);
-    result.dust_mass = mass_scale.decode(dust_total.sum[kMass]);
+    result.total_mass = mass_scale.decode(total.sum[kSumMass]);
+    result.dust_mass = mass_scale.decode(dust_total.sum[kSumMass]);
   }
   std::int64_t counts[3] = {result.fragments, result.particles, result.dust_particles};
   double masses[2] = {result.total_mass, result.dust_mass};

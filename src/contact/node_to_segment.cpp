@@ -3,16 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hvi/core/vec3.hpp"
+
 namespace hvi::contact {
 
 namespace {
 
-constexpr int kMaxNewtonIterations = 10;
+constexpr int kMaxProjectionIterations = 10;
 constexpr double kNewtonTolerance = 1e-12;  // on the step in (xi, eta), whose range is 2
 constexpr int kCellBits = 21;               // per axis, so a cell key packs into 63 bits
 constexpr std::int64_t kMaxCell = (std::int64_t{1} << kCellBits) - 1;
-
-inline double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 // The segment as x(xi, eta) = a0 + a1 xi + a2 eta + a3 xi eta (the same patch as sum phi_j x_j):
 // its derivatives are then x_xi = a1 + a3 eta, x_eta = a2 + a3 xi and x_xieta = a3.
@@ -46,16 +46,16 @@ struct Projection {
 bool project_onto_patch(const Bilinear& p, const double* s, Projection& out) {
   double xi = 0.0, eta = 0.0;
   bool was_out_of_bounds = false;
-  for (int it = 0; it < kMaxNewtonIterations; ++it) {
+  for (int it = 0; it < kMaxProjectionIterations; ++it) {
     double t1[3], t2[3], d[3];
     for (int c = 0; c < 3; ++c) {
       t1[c] = p.a1[c] + p.a3[c] * eta;
       t2[c] = p.a2[c] + p.a3[c] * xi;
       d[c] = p.a0[c] + p.a1[c] * xi + p.a2[c] * eta + p.a3[c] * xi * eta - s[c];
     }
-    const double r1 = dot(d, t1), r2 = dot(d, t2);
-    const double h11 = dot(t1, t1), h22 = dot(t2, t2), h12_gauss = dot(t1, t2);
-    double h12 = h12_gauss + dot(d, p.a3);
+    const double r1 = dot3(d, t1), r2 = dot3(d, t2);
+    const double h11 = dot3(t1, t1), h22 = dot3(t2, t2), h12_gauss = dot3(t1, t2);
+    double h12 = h12_gauss + dot3(d, p.a3);
     double det = h11 * h22 - h12 * h12;
     if (!(det > 1e-12 * h11 * h22)) {
       h12 = h12_gauss;
@@ -92,7 +92,7 @@ bool project_onto_patch(const Bilinear& p, const double* s, Projection& out) {
     out.r[c] = p.a0[c] + p.a1[c] * xi + p.a2[c] * eta + p.a3[c] * xi * eta;
   }
   const double n[3] = {t1[1] * t2[2] - t1[2] * t2[1], t1[2] * t2[0] - t1[0] * t2[2], t1[0] * t2[1] - t1[1] * t2[0]};
-  const double length = std::sqrt(dot(n, n));
+  const double length = std::sqrt(dot3(n, n));
   if (!(length > 0.0)) return false;
   for (int c = 0; c < 3; ++c) out.n[c] = n[c] / length;
   out.xi = xi;
@@ -132,18 +132,18 @@ Face face_of(const Segment& g, std::uint32_t segment, std::uint32_t body) {
   cross(p.a1, p.a2, n0);
   cross(p.a1, p.a3, n1);
   cross(p.a3, p.a2, n2);
-  const double length = std::sqrt(dot(n0, n0));
+  const double length = std::sqrt(dot3(n0, n0));
   for (int c = 0; c < 3; ++c) f.normal[c] = length > 0.0 ? n0[c] / length : 0.0;
   f.extent = f.warp = 0.0;
   f.tilt = length > 0.0 ? 0.0 : 1.0;
   for (int k = 0; k < 4; ++k) {
     const double e[3] = {g.x[3 * k] - p.a0[0], g.x[3 * k + 1] - p.a0[1], g.x[3 * k + 2] - p.a0[2]};
-    f.extent = std::max(f.extent, std::sqrt(dot(e, e)));
-    f.warp = std::max(f.warp, std::abs(dot(e, f.normal)));
+    f.extent = std::max(f.extent, std::sqrt(dot3(e, e)));
+    f.warp = std::max(f.warp, std::abs(dot3(e, f.normal)));
     const double xi = (k == 1 || k == 2) ? 1.0 : -1.0, eta = k >= 2 ? 1.0 : -1.0;
     const double n[3] = {n0[0] + xi * n1[0] + eta * n2[0], n0[1] + xi * n1[1] + eta * n2[1],
                          n0[2] + xi * n1[2] + eta * n2[2]};
-    const double nn = dot(n, n), along = dot(n, f.normal);
+    const double nn = dot3(n, n), along = dot3(n, f.normal);
     if (nn == 0.0) continue;  // adds nothing to the cone
     f.tilt = along > 0.0 ? std::max(f.tilt, std::sqrt(std::max(0.0, 1.0 - along * along / nn))) : 1.0;
   }
@@ -161,10 +161,10 @@ bool may_touch(const Face& f, const double* s, double radius) {
   const double e[3] = {s[0] - c[0], s[1] - c[1], s[2] - c[2]};
   const double d = std::max(f.depth, radius);
   const double slack = kReachMargin * (f.extent + d);
-  const double along = dot(e, f.normal);
+  const double along = dot3(e, f.normal);
   if (std::abs(along) > d + f.warp + slack) return false;
   const double across = f.extent + d * f.tilt + slack;
-  return dot(e, e) - along * along <= across * across;
+  return dot3(e, e) - along * along <= across * across;
 }
 
 // Sorted-key grid over the segment centres (only occupied cells cost memory, so a surface in a large
@@ -213,9 +213,9 @@ void consider(const Face& f, const Slave& slave, std::span<const Segment> segmen
   if (!project_onto_patch(f.patch, s, p)) return;
   const double d[3] = {s[0] - p.r[0], s[1] - p.r[1], s[2] - p.r[2]};
   // Candidates: the faces whose slab, depth behind and max(depth, radius) in front, holds the slave.
-  const double normal_distance = dot(p.n, d);
+  const double normal_distance = dot3(p.n, d);
   if (!(normal_distance > -g.depth && normal_distance < std::max(g.depth, slave.radius))) return;
-  out.push_back({f.segment, dot(d, d), f.extent, p});
+  out.push_back({f.segment, dot3(d, d), f.extent, p});
 }
 
 // The face the slave meets: its nearest candidate, of the smaller id among equally near ones, so the
@@ -247,7 +247,7 @@ std::size_t choose_nearest(std::vector<Candidate>& candidates, std::span<const S
   for (const Candidate& c : candidates)
     if (c.distance2 <= tie * tie)
       for (int a = 0; a < 3; ++a) sum[a] += c.projection.n[a];
-  const double length = std::sqrt(dot(sum, sum));
+  const double length = std::sqrt(dot3(sum, sum));
   for (int a = 0; a < 3; ++a) normal[a] = length > 1e-3 ? sum[a] / length : candidates[best].projection.n[a];
   return best;
 }
@@ -379,7 +379,7 @@ std::vector<ContactHit> find_node_to_segment_contacts(std::span<const Slave> sla
     const Segment& g = segments[best.segment];
     const Projection& p = best.projection;
     const double d[3] = {s[0] - p.r[0], s[1] - p.r[1], s[2] - p.r[2]};
-    const double normal_distance = dot(n, d);  // l of 4.2.2, before the radius
+    const double normal_distance = dot3(n, d);  // l of 4.2.2, before the radius
     if (!(normal_distance < slave.radius && normal_distance > -g.depth)) continue;
 
     ContactHit hit;
@@ -407,7 +407,7 @@ std::vector<ContactHit> find_node_to_segment_contacts(std::span<const Slave> sla
       relative_v[c] = slave.v[c];
       for (int k = 0; k < 4; ++k) relative_v[c] -= phi[k] * g.v[3 * k + c];
     }
-    const double vn = dot(n, relative_v);
+    const double vn = dot3(n, relative_v);
     const double damping = ps.damping * 2.0 * std::sqrt(hit.stiffness * m_star);
     // The spring acts on the depth the slave can have reached by approaching: a penalty force k gap
     // on a slave found deep at once would push the bodies apart with energy the spring never took.
@@ -426,16 +426,16 @@ std::vector<ContactHit> find_node_to_segment_contacts(std::span<const Slave> sla
     // against its own elements: two sliding blocks then felt 5-50 % of mu f_n.
     if (ps.friction > 0.0 && hit.normal_force > 0.0) {
       double u[3], vt[3];
-      const double un = dot(slave.stick, n), length = std::sqrt(dot(slave.stick, slave.stick));
+      const double un = dot3(slave.stick, n), length = std::sqrt(dot3(slave.stick, slave.stick));
       for (int c = 0; c < 3; ++c) u[c] = slave.stick[c] - un * n[c];
-      const double projected = std::sqrt(dot(u, u));
+      const double projected = std::sqrt(dot3(u, u));
       for (int c = 0; c < 3; ++c) {
         if (projected > 0.0) u[c] *= length / projected;
         vt[c] = relative_v[c] - vn * n[c];
         u[c] += vt[c] * dt;
       }
       const double reach = ps.friction * hit.normal_force / hit.stiffness;  // |u_e| on the cone
-      const double size = std::sqrt(dot(u, u));
+      const double size = std::sqrt(dot3(u, u));
       if (size > reach)
         for (double& uc : u) uc *= reach / size;
       for (int c = 0; c < 3; ++c) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hvi/contact/node_to_segment.hpp"
+#include "hvi/core/vec3.hpp"
 
 namespace hvi::contact {
 
@@ -39,8 +40,6 @@ void cross(const double* a, const double* b, double* out) {
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 }  // namespace
 
 TiedPoint project_onto_segment(const std::array<double, 12>& corners, const double p[3]) {
@@ -54,9 +53,9 @@ TiedPoint project_onto_segment(const std::array<double, 12>& corners, const doub
     const SurfacePoint s = surface_at(corners, point.xi, point.eta);
     double d[3];
     for (int c = 0; c < 3; ++c) d[c] = s.x[c] - p[c];
-    const double r0 = dot(d, s.x_xi), r1 = dot(d, s.x_eta);
-    const double h00 = dot(s.x_xi, s.x_xi), h11 = dot(s.x_eta, s.x_eta);
-    const double h01 = dot(s.x_xi, s.x_eta) + dot(d, x_xieta);
+    const double r0 = dot3(d, s.x_xi), r1 = dot3(d, s.x_eta);
+    const double h00 = dot3(s.x_xi, s.x_xi), h11 = dot3(s.x_eta, s.x_eta);
+    const double h01 = dot3(s.x_xi, s.x_eta) + dot3(d, x_xieta);
     const double det = h00 * h11 - h01 * h01;
     if (!(std::abs(det) > 0.0)) break;
     const double dxi = -(h11 * r0 - h01 * r1) / det, deta = -(h00 * r1 - h01 * r0) / det;
@@ -70,10 +69,10 @@ TiedPoint project_onto_segment(const std::array<double, 12>& corners, const doub
   const SurfacePoint s = surface_at(corners, point.xi, point.eta);
   double a[3];
   cross(s.x_xi, s.x_eta, a);
-  const double length = std::sqrt(dot(a, a));
+  const double length = std::sqrt(dot3(a, a));
   double d[3];
   for (int c = 0; c < 3; ++c) d[c] = p[c] - s.x[c];
-  point.offset = dot(d, a) / length;
+  point.offset = dot3(d, a) / length;
   return point;
 }
 
@@ -88,7 +87,7 @@ std::array<double, 3> tied_position(const std::array<double, 12>& corners, const
   const SurfacePoint s = surface_at(corners, point.xi, point.eta);
   double a[3];
   cross(s.x_xi, s.x_eta, a);
-  const double scale = point.offset / std::sqrt(dot(a, a));
+  const double scale = point.offset / std::sqrt(dot3(a, a));
   return {s.x[0] + scale * a[0], s.x[1] + scale * a[1], s.x[2] + scale * a[2]};
 }
 
@@ -97,10 +96,10 @@ std::array<double, 12> tied_corner_forces(const std::array<double, 12>& corners,
   const SurfacePoint s = surface_at(corners, point.xi, point.eta);
   double a[3];
   cross(s.x_xi, s.x_eta, a);
-  const double length = std::sqrt(dot(a, a));
+  const double length = std::sqrt(dot3(a, a));
   double n[3];
   for (int c = 0; c < 3; ++c) n[c] = a[c] / length;
-  const double fn = dot(f, n);
+  const double fn = dot3(f, n);
   double w[3];
   for (int c = 0; c < 3; ++c) w[c] = (f[c] - fn * n[c]) / length;
   double eta_w[3], xi_w[3];

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "hvi/core/error.hpp"
+#include "hvi/core/format.hpp"
 #include "hvi/core/log.hpp"
 #include "hvi/deck/parser.hpp"
 #include "hvi/material/material_point.hpp"
@@ -24,12 +25,6 @@ using VelocityGradient = std::array<double, 9>;  // row-major L_ij = dv_i/dx_j
 constexpr double kLateralTolerance = 1e-8;  // |s_yy - p| <= this * |sigma_xx|
 constexpr int kMaxLateralIterations = 50;
 constexpr std::int64_t kMaxSteps = 100000000;
-
-std::string format(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", x);
-  return text;
-}
 
 InputError option_error(const std::string& option, const std::string& message) {
   return InputError({"command line", 0, 0}, option, message);
@@ -87,7 +82,7 @@ class UniaxialStress {
     for (int iteration = 0; std::abs(g) > kLateralTolerance * std::abs(axial_stress(trial)); ++iteration) {
       if (iteration == kMaxLateralIterations)
         throw NumericalError("uniaxial stress: the lateral stress did not vanish at step " + std::to_string(step) +
-                             " (s_yy - p = " + format(g) + " Pa, sigma_xx = " + format(axial_stress(trial)) +
+                             " (s_yy - p = " + format("%g", g) + " Pa, sigma_xx = " + format("%g", axial_stress(trial)) +
                              " Pa)");
       const double secant = iteration > 0 ? (g - g_previous) / (l - l_previous) : 0.0;
       const double slope = secant > 0.0 ? secant : elastic_slope_;
@@ -117,13 +112,13 @@ LoadProgram load_program(const MaterialCommand& command) {
     throw option_error("--path", "required by hvi material (uniaxial_stress, uniaxial_strain or shear)");
   program.path = parse_load_path(*command.path);
   if (!command.rate) throw option_error("--rate", "required by hvi material (the strain rate in 1/s)");
-  if (!(*command.rate > 0.0)) throw option_error("--rate", "must be > 0 (1/s), got " + format(*command.rate));
+  if (!(*command.rate > 0.0)) throw option_error("--rate", "must be > 0 (1/s), got " + format("%g", *command.rate));
   program.rate = *command.rate;
   if (!command.to) throw option_error("--to", "required by hvi material (the final strain)");
   if (*command.to == 0.0) throw option_error("--to", "must not be 0 (the final strain; negative for compression)");
   program.to = *command.to;
   if (command.temperature && !(*command.temperature > 0.0))
-    throw option_error("--temperature", "must be > 0 (K), got " + format(*command.temperature));
+    throw option_error("--temperature", "must be > 0 (K), got " + format("%g", *command.temperature));
   program.temperature = command.temperature;
   if (command.steps) {
     if (*command.steps < 1 || *command.steps > kMaxSteps)

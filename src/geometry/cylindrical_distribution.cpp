@@ -15,7 +15,6 @@ namespace hvi::geometry {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kGoldenStep = std::numbers::phi - 1.0;    // (sqrt 5 - 1) / 2
 constexpr double kSilverStep = std::numbers::sqrt2 - 1.0;  // sqrt 2 - 1
 
@@ -49,7 +48,7 @@ void append_slice(const RingLayout& layout, long slice, double z, double dz, dou
     // the edges of the annulus sector the particle stands for.
     const double spacing = std::cbrt(dz * radial * pitch);
     for (int m = 0; m < ring.count; ++m) {
-      const double angle = 2.0 * kPi * (m + phase) / ring.count;
+      const double angle = 2.0 * std::numbers::pi * (m + phase) / ring.count;
       cloud.position.push_back(
           frame.to_world({ring.radius * std::cos(angle), ring.radius * std::sin(angle), z}));
       cloud.volume.push_back(slice_volume * ring.area_fraction);

@@ -17,7 +17,6 @@ namespace hvi::geometry {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 // Elements per radial line: given, or as many as a geometric series with the deck's bias needs to
 // cover the shortest line, but never so many that elements would shrink outwards on it.
@@ -56,8 +55,8 @@ HexMesh mesh_plate_with_hole(const deck::Shape& plate, double spacing) {
   // The four sectors between corner lines, counter-clockwise from the corner at (+hx, -hy); each
   // gets about `spacing` of hole circumference per line.
   const double corner_angle = std::atan2(hy, hx);
-  const double sector_start[4] = {-corner_angle, corner_angle, kPi - corner_angle, kPi + corner_angle};
-  const double sector_span[4] = {2 * corner_angle, kPi - 2 * corner_angle, 2 * corner_angle, kPi - 2 * corner_angle};
+  const double sector_start[4] = {-corner_angle, corner_angle, std::numbers::pi - corner_angle, std::numbers::pi + corner_angle};
+  const double sector_span[4] = {2 * corner_angle, std::numbers::pi - 2 * corner_angle, 2 * corner_angle, std::numbers::pi - 2 * corner_angle};
   const Vec3 corner[4] = {{hx, -hy, 0}, {hx, hy, 0}, {-hx, hy, 0}, {-hx, -hy, 0}};
   struct Line {
     detail::Vec2 hole, edge;

@@ -7,10 +7,6 @@
 
 namespace hvi::geometry::detail {
 
-namespace {
-constexpr double kPi = std::numbers::pi;
-}
-
 int cells_along(double length, double spacing) {
   return std::max(1, static_cast<int>(std::lround(length / spacing)));
 }
@@ -49,7 +45,7 @@ double growth_ratio(double length, double first, int count) {
 
 DiskDivision disk_division(double radius, double spacing) {
   // A quarter of the circle per core side; the radial blocks span the gap at the sides' middles.
-  return {cells_along(0.5 * kPi * radius, spacing), cells_along((1.0 - kDiskCoreFraction) * radius, spacing)};
+  return {cells_along(0.5 * std::numbers::pi * radius, spacing), cells_along((1.0 - kDiskCoreFraction) * radius, spacing)};
 }
 
 QuadSection disk_section(double radius, const DiskDivision& division) {
@@ -83,7 +79,7 @@ QuadSection disk_section(double radius, const DiskDivision& division) {
   for (int layer = 1; layer <= layers; ++layer)
     for (int k = 0; k < around; ++k) {
       const Vec2 inner = s.point[ring[k]];
-      const double angle = -0.25 * kPi + k * kPi / (2.0 * n);
+      const double angle = -0.25 * std::numbers::pi + k * std::numbers::pi / (2.0 * n);
       const Vec2 outer = {radius * std::cos(angle), radius * std::sin(angle)};
       const double t = static_cast<double>(layer) / layers;
       s.point.push_back({inner[0] + t * (outer[0] - inner[0]), inner[1] + t * (outer[1] - inner[1])});
@@ -100,7 +96,7 @@ QuadSection annulus_section(double inner, double outer, int around, int radial) 
   for (int j = 0; j <= radial; ++j) {
     const double r = inner + (outer - inner) * j / radial;
     for (int k = 0; k < around; ++k) {
-      const double angle = 2.0 * kPi * k / around;
+      const double angle = 2.0 * std::numbers::pi * k / around;
       s.point.push_back({r * std::cos(angle), r * std::sin(angle)});
     }
   }

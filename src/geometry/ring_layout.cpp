@@ -6,10 +6,6 @@
 
 namespace hvi::geometry {
 
-namespace {
-constexpr double kPi = std::numbers::pi;
-}
-
 RingLayout solid_ring_layout(double radius, double dx) {
   const long n = std::max(0L, std::lround(radius / dx - 0.5));
   const double cells = (n + 0.5) * (n + 0.5);  // disc area in units of pi dr^2
@@ -21,7 +17,7 @@ RingLayout solid_ring_layout(double radius, double dx) {
   // so a section of zero radius still gives its one particle the whole slice.
   layout.rings.push_back({0.0, 1, 0.25 / cells, dr});
   for (long k = 1; k <= n; ++k)
-    layout.rings.push_back({k * dr, static_cast<int>(6 * k), (1.0 / 3.0) / cells, kPi / 3.0 * dr});
+    layout.rings.push_back({k * dr, static_cast<int>(6 * k), (1.0 / 3.0) / cells, std::numbers::pi / 3.0 * dr});
   return layout;
 }
 
@@ -31,12 +27,12 @@ RingLayout tube_ring_layout(double inner_radius, double outer_radius, double dx)
   layout.ring_spacing = (outer_radius - inner_radius) / n;
   const double dr = layout.ring_spacing;
   const double area = outer_radius * outer_radius - inner_radius * inner_radius;  // over pi
-  const long first_count = std::max(3L, std::lround(2.0 * kPi * (inner_radius + 0.5 * dr) / dr));
+  const long first_count = std::max(3L, std::lround(2.0 * std::numbers::pi * (inner_radius + 0.5 * dr) / dr));
   for (long k = 0; k < n; ++k) {
     const double r = inner_radius + (k + 0.5) * dr;
     const int count = static_cast<int>(first_count + 6 * k);
     // Ring k owns the annulus [r - dr/2, r + dr/2], of area 2 pi r dr.
-    layout.rings.push_back({r, count, 2.0 * r * dr / area / count, 2.0 * kPi * r / count});
+    layout.rings.push_back({r, count, 2.0 * r * dr / area / count, 2.0 * std::numbers::pi * r / count});
   }
   return layout;
 }

@@ -7,11 +7,10 @@
 namespace hvi::geometry {
 
 namespace {
-constexpr double kPi = std::numbers::pi;
 
 // Volume of the frustum swept by a straight profile piece from radius ra to rb over height h.
 double frustum_volume(double h, double ra, double rb) {
-  return kPi * h * (ra * ra + ra * rb + rb * rb) / 3.0;
+  return std::numbers::pi * h * (ra * ra + ra * rb + rb * rb) / 3.0;
 }
 
 double lerp_radius(const std::array<double, 2>& p, const std::array<double, 2>& q, double z) {
@@ -71,11 +70,11 @@ double SolidOfRevolution::outer_radius(double z) const {
 
 double SolidOfRevolution::volume(double a, double b) const {
   if (kind_ == deck::ShapeKind::Cylinder)
-    return kPi * (radius_ * radius_ - inner_radius_ * inner_radius_) * (b - a);
+    return std::numbers::pi * (radius_ * radius_ - inner_radius_ * inner_radius_) * (b - a);
   if (kind_ == deck::ShapeKind::Sphere)
     // pi * integral of (R^2 - z^2) over [a, b], written without the cancelling difference of
     // antiderivatives so thin slices keep full relative precision.
-    return kPi * (b - a) * (radius_ * radius_ - (a * a + a * b + b * b) / 3.0);
+    return std::numbers::pi * (b - a) * (radius_ * radius_ - (a * a + a * b + b * b) / 3.0);
   // Revolved: r(z) is linear on each profile piece, so each clipped piece is an exact frustum.
   double sum = 0.0;
   for (std::size_t i = 0; i + 1 < profile_.size(); ++i) {

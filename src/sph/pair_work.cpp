@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "hvi/core/vec3.hpp"
 #include "hvi/sph/pair_activity.hpp"
 
 namespace hvi::sph {
@@ -14,8 +15,6 @@ inline void apply(const double* P, const double* g, double* out) {
   out[1] = P[3] * g[0] + P[4] * g[1] + P[5] * g[2];
   out[2] = P[6] * g[0] + P[7] * g[1] + P[8] * g[2];
 }
-
-inline double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 }  // namespace
 
@@ -50,20 +49,20 @@ void calc_pair_work_for_particles(PairForm form, const PairWorkInput& in, double
       const double* vb = kv + 6 * b;
       const double u1[3] = {va[0] - vb[0], va[1] - vb[1], va[2] - vb[2]};
       const double u2[3] = {va[3] - vb[3], va[4] - vb[4], va[5] - vb[5]};
-      const double viscous1 = 0.5 * pi[k] * dot(g, u1), viscous2 = 0.5 * pi[k] * dot(g, u2);
+      const double viscous1 = 0.5 * pi[k] * dot3(g, u1), viscous2 = 0.5 * pi[k] * dot3(g, u2);
       const double scale = corrected ? 1.0 / (rho[a] * rho[b]) : 1.0;
       // The stress term of each side that acts, and half the viscous one (pair_work.hpp).
       double wa1 = viscous1, wa2 = viscous2, wb1 = viscous1, wb2 = viscous2;
       double t[3];
       if (sides & kPairSideA) {
         apply(P + 9 * a, g, t);
-        wa1 -= scale * dot(t, u1);
-        wa2 -= scale * dot(t, u2);
+        wa1 -= scale * dot3(t, u1);
+        wa2 -= scale * dot3(t, u2);
       }
       if (sides & kPairSideB) {
         apply(P + 9 * b, g, t);
-        wb1 -= scale * dot(t, u1);
-        wb2 -= scale * dot(t, u2);
+        wb1 -= scale * dot3(t, u1);
+        wb2 -= scale * dot3(t, u2);
       }
       sum1 += m[b] * wa1;
       sum2 += m[b] * wa2;
