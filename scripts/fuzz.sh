@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes hvi's parsers (docs/reliability.md "Fuzzing"): builds tests/fuzz with clang (libFuzzer,
 # AddressSanitizer, UndefinedBehaviorSanitizer) and runs each target for SECONDS (default 60) from
-# a seed corpus of the decks, material files and meshes in the repository. An input that crashes,
+# a seed corpus of the decks, material files, meshes and point clouds in the repository. An input that crashes,
 # trips a sanitizer, throws anything but hvi::InputError or runs over 10 s is a finding: libFuzzer
 # stops, saves it as OUT/<target>/crash-* (or timeout-*), and this script exits with 1.
 # Needs: clang, libclang-rt-14-dev (Debian), Open MPI headers.
@@ -9,15 +9,23 @@
 # SEED (default: a new one each run) fixes libFuzzer's random sequence: CI uses one, so that what it
 # finds a local run with that seed finds too; runs without it explore further.
 #
-# Usage: scripts/fuzz.sh [SECONDS]        (OUT: out/fuzz; BUILD: build-fuzz; SEED)
+# TARGETS (default: deck material_file mesh_gmsh mesh_lsdyna points_csv) picks the targets. The
+# HDF5 reader of hvi fragments, points_h5, is not among the defaults: it finds memory errors inside
+# Debian 12's libhdf5 1.10.8 within seconds (docs/reliability.md "Fuzzing"), which hvi cannot fix;
+# run it with TARGETS=points_h5.
+#
+# Usage: scripts/fuzz.sh [SECONDS]        (OUT: out/fuzz; BUILD: build-fuzz; SEED; TARGETS)
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 seconds=${1:-60}
 build=${BUILD:-$root/build-fuzz}
 out=${OUT:-$root/out/fuzz}
 mkdir -p "$out" && out=$(cd "$out" && pwd) || exit 1  # absolute: each target runs in its own folder
-cmake -S "$root/tests/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null || exit 1
-cmake --build "$build" -j "$(nproc)" >/dev/null || { cmake --build "$build" 2>&1 | tail -20; exit 1; }
+cmake -S "$root/tests/fuzz" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null ||
+  exit 1
+targets=(${TARGETS:-deck material_file mesh_gmsh mesh_lsdyna points_csv})
+cmake --build "$build" -j "$(nproc)" --target "${targets[@]/#/fuzz_}" >/dev/null ||
+  { cmake --build "$build" --target "${targets[@]/#/fuzz_}" 2>&1 | tail -20; exit 1; }
 
 # seeds TARGET FILE...: the target's corpus folder, seeded once.
 seeds() {
@@ -33,14 +41,17 @@ corpus[material_file]=$(seeds material_file "$root"/decks/materials/*.toml "$roo
 corpus[mesh_gmsh]=$(seeds mesh_gmsh "$root"/tests/data/meshes/*.msh)
 corpus[mesh_lsdyna]=$(seeds mesh_lsdyna "$root"/tests/data/meshes/*.k)
 corpus[points_csv]=$(seeds points_csv "$root"/tests/fuzz/seeds/points/*.csv)
+corpus[points_h5]=$(seeds points_h5 "$root"/tests/fuzz/seeds/points/*.h5)
 
 status=0
-for target in deck material_file mesh_gmsh mesh_lsdyna points_csv; do
+for target in "${targets[@]}"; do
   dir=${corpus[$target]}
+  max_len=16384
+  [[ $target == points_h5 ]] && max_len=65536  # the seed, a field output of 26 particles, is 16 kB
   log=$dir/fuzz.log
   # The deck target resolves includes against the repository's decks/ as hvi does.
   (cd "$dir" && ASAN_OPTIONS=detect_leaks=0 "$build/fuzz_$target" -max_total_time="$seconds" -timeout=10 -seed="${SEED:-0}" \
-    -max_len=16384 -print_final_stats=1 corpus >"$log" 2>&1)
+    -max_len=$max_len -print_final_stats=1 corpus >"$log" 2>&1)
   code=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
   if ((code != 0)); then
