@@ -52,7 +52,9 @@ endif()
 # The library: every layer under src/ (docs/design.md). app/main.cpp is the executable only.
 file(GLOB_RECURSE HVI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 list(FILTER HVI_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
-add_library(hvi_lib STATIC ${HVI_SOURCES})
+# Static unless BUILD_SHARED_LIBS is on: scripts/sanitize.sh builds it shared, so that its 33 test
+# executables do not each link a copy of the instrumented library.
+add_library(hvi_lib ${HVI_SOURCES})
 target_include_directories(hvi_lib PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${METIS_INCLUDE_DIR})
 target_include_directories(hvi_lib SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(hvi_lib PUBLIC HVI_VERSION="${PROJECT_VERSION}"

@@ -16,7 +16,8 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${BUILD:-$root/build-sanitize}
 mkdir -p "$build" || exit 1
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" \
-  -DHVI_SANITIZE=ON -DHVI_NATIVE=OFF -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 >"$build/configure.log" 2>&1 ||
+  -DHVI_SANITIZE=ON -DHVI_NATIVE=OFF -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 -DBUILD_SHARED_LIBS=ON \
+  >"$build/configure.log" 2>&1 ||
   { tail -30 "$build/configure.log"; exit 1; }
 # The executable and the tests, not the benchmarks.
 targets=(hvi hvi_unit_tests)

@@ -45,15 +45,22 @@ foreach(src ${HVI_MPI_SOURCES})
   endforeach()
 endforeach()
 
-# Integration tests: scripts that drive the hvi executable (exit codes, messages, files).
+# Integration tests: scripts that drive the hvi executable (exit codes, messages, files). A script
+# takes 2 cores unless it declares fewer in a line "# processors: 1" (it runs one process at a time),
+# so that ctest can run two such scripts at once.
 file(GLOB HVI_INTEGRATION_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.sh)
 foreach(script ${HVI_INTEGRATION_SCRIPTS})
   get_filename_component(name ${script} NAME_WE)
+  file(STRINGS ${script} processors_line REGEX "^# processors:")
+  string(REGEX REPLACE "^# processors:[ ]*" "" processors "${processors_line}")
+  if(NOT processors)
+    set(processors 2)
+  endif()
   add_test(NAME integration.${name}
            COMMAND bash ${script} $<TARGET_FILE:hvi> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work_${name}
                    ${MPIEXEC_EXECUTABLE})
   set_tests_properties(integration.${name} PROPERTIES ENVIRONMENT "${HVI_TEST_ENV}"
-                       LABELS integration TIMEOUT 1200 PROCESSORS 2)
+                       LABELS integration TIMEOUT 1200 PROCESSORS ${processors})
 endforeach()
 
 add_subdirectory(bench)

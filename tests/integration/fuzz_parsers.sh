@@ -5,6 +5,8 @@
 # AddressSanitizer and UndefinedBehaviorSanitizer. Fails on any finding: a crash, a sanitizer
 # report, an exception other than hvi::InputError, or an input that takes over 10 s. Longer runs:
 # scripts/fuzz.sh SECONDS.
+# The targets run one after another, each on one core.
+# processors: 1
 # Usage (tests/CMakeLists.txt): bash fuzz_parsers.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
 set -u
 SRC=${2:?usage: fuzz_parsers.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC}
