@@ -20,6 +20,11 @@ target_link_libraries(hvi_unit_tests PRIVATE hvi_test_main)
 # Each test file keeps its own helpers (fixtures, constants) in an anonymous namespace, with names
 # that other test files use too: no unity build here (CMAKE_UNITY_BUILD, scripts/sanitize.sh).
 set_target_properties(hvi_unit_tests PROPERTIES UNITY_BUILD OFF)
+# In the sanitized build the unit tests' compile, not their run, is what costs: -Og compiles a test
+# file in 7 s against 13 s at -O2 (with ASan and UBSan), and the tests still run in seconds.
+if(HVI_SANITIZE)
+  target_compile_options(hvi_unit_tests PRIVATE -Og)
+endif()
 add_test(NAME unit COMMAND hvi_unit_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(unit PROPERTIES ENVIRONMENT "${HVI_TEST_ENV}" LABELS unit TIMEOUT 900)
 
