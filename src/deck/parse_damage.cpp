@@ -16,11 +16,12 @@ struct DamageKindKeys {
 };
 
 const std::vector<DamageKindKeys> kDamageKinds = {
-    {"johnson_cook", DamageKind::JohnsonCook, {"D1", "D2", "D3", "D4", "D5", "strain_rate_ref", "T_melt", "T_room", "minimum_failure_strain"}},
+    {"johnson_cook", DamageKind::JohnsonCook, {"D1", "D2", "D3", "D4", "D5", "strain_rate_ref", "T_melt", "T_room", "minimum_failure_strain",
+                                                     "regularisation_length", "localisation_strain"}},
     {"lemaitre", DamageKind::Lemaitre, {"critical_damage", "S", "t"}},
     {"rittel", DamageKind::Rittel, {"critical_strain", "fracture_energy", "b"}},
     {"cockcroft_latham", DamageKind::CockcroftLatham, {"critical_work"}},
-    {"hosford_coulomb", DamageKind::HosfordCoulomb, {"a", "b", "c", "n"}}};
+    {"hosford_coulomb", DamageKind::HosfordCoulomb, {"a", "b", "c", "n", "regularisation_length", "localisation_strain"}}};
 
 const std::vector<std::string_view> kCommonKeys = {"kind",     "triaxiality_cutoff", "threshold_strain",
                                                    "coupling", "initial_max",        "initial_length",
@@ -84,6 +85,14 @@ void check_references(const TableReader& damage, const DamageParams& params, con
                               "), got " + format_number(*params.T_room));
 }
 
+// The crack-band scaling of a strain-based failure strain (johnson_cook, hosford_coulomb).
+void parse_regularisation(const TableReader& damage, DamageParams& params) {
+  params.regularisation_length = damage.optional_number("regularisation_length", Range::above(0)).value_or(0.0);
+  params.localisation_strain = damage.optional_number("localisation_strain", Range::at_least(0)).value_or(0.0);
+  if (damage.has("localisation_strain") && !(params.regularisation_length > 0.0))
+    damage.fail("localisation_strain", "needs regularisation_length (the size the failure strain holds at)");
+}
+
 void parse_johnson_cook(const TableReader& damage, const StrengthParams& strength, DamageParams& params) {
   params.D1 = damage.number("D1");
   params.D2 = damage.number("D2");
@@ -98,6 +107,7 @@ void parse_johnson_cook(const TableReader& damage, const StrengthParams& strengt
     damage.fail("T_melt", "must be above T_room (" + format_number(*params.T_room) + "), got " +
                               format_number(*params.T_melt));
   check_references(damage, params, strength);
+  parse_regularisation(damage, params);
 }
 
 void parse_lemaitre(const TableReader& damage, DamageParams& params) {
@@ -118,6 +128,7 @@ void parse_hosford_coulomb(const TableReader& damage, DamageParams& params) {
   params.hc_b = damage.number("b", Range::above(0));
   params.hc_c = damage.number("c", Range::at_least(0));
   params.hc_n = damage.number("n", Range::above(0));
+  parse_regularisation(damage, params);
 }
 
 // The modifications of 6.3.4 and the spall pressure, the same for every model.

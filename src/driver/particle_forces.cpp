@@ -157,8 +157,9 @@ bool Simulation::update_material_of_particle(std::size_t i, const double* L, dou
   st.damage = {damage[i], plastic_work[i], critical_work[i]};
   st.burn_fraction = burn[i];
   st.failed = failed[i] != sph::Intact;
-  const material::PointContext context{clock_.time, p.f64(col.lighting_time)[i], p.f64(col.spacing)[i],
-                                       compatible_energy()};
+  const double spacing = p.f64(col.spacing)[i];
+  const material::PointContext context{clock_.time, p.f64(col.lighting_time)[i], spacing, compatible_energy(),
+                                       spacing};
   c[i] = material::update_material_point(materials_[p.i32(col.material)[i]], L, clock_.dt_prev, rho_new, context, st);
   rho[i] = st.density;
   e[i] = st.internal_energy;

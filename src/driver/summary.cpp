@@ -79,6 +79,9 @@ std::string describe_material(const deck::Material& m) {
   text += std::string(", strength ") + strength_name(m.strength.kind);
   if (yield > 0.0) text += format(" (yield %.4g MPa)", yield / 1e6);
   text += std::string(", damage ") + damage_name(m.damage.kind);
+  if (m.damage.regularisation_length > 0.0)
+    text += format(" (failure strain regularised to h_ref %g m, eps_loc %g)", m.damage.regularisation_length,
+                   m.damage.localisation_strain);
   if (m.explosive.present) text += format(", explosive D %.0f m/s, p_CJ %.4g GPa", m.explosive.detonation_velocity, m.explosive.cj_pressure / 1e9);
   return text;
 }

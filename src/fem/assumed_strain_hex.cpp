@@ -121,7 +121,7 @@ ElementOutcome calc_assumed_strain_hex(const ElementStep& step, const ElementArr
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) L[3 * i + j] += 0.125 * g[4 * i + alpha] * H_mid.grad[p][alpha][j];
     const std::size_t k = 8 * e + p;
-    c = std::max(c, advance_material_point(a, k, step, L, density, q_mid, length, a.lighting_time[e]));
+    c = std::max(c, advance_material_point(a, k, e, step, L, density, q_mid, length));
     energy += 0.125 * a.internal_energy[k];
     pressure += 0.125 * a.pressure[k];
     const double* s = a.stress_dev + 6 * k;

@@ -79,7 +79,7 @@ ElementOutcome calc_bbar_hex(const ElementStep& step, const ElementArrays& a, st
   bool all_failed = true;
   for (int g = 0; g < 8; ++g) {
     const std::size_t k = 8 * e + g;
-    c = std::max(c, advance_material_point(a, k, step, L[g], density, q_mid, length, a.lighting_time[e]));
+    c = std::max(c, advance_material_point(a, k, e, step, L[g], density, q_mid, length));
     const double weight = mid.det[g] / mid.volume;
     energy += weight * a.internal_energy[k];
     pressure += weight * a.pressure[k];

@@ -10,6 +10,7 @@ ElementArrays ElementArrays::of(ElementSet& el) {
   ElementArrays a;
   a.points = el.points();
   a.mass = el.f64(c.mass).data();
+  a.reference_volume = el.f64(c.reference_volume).data();
   a.volume = el.f64(c.volume).data();
   a.sound_speed = el.f64(c.sound_speed).data();
   a.hourglass_stress = el.f64(c.hourglass_stress).data();
@@ -70,11 +71,12 @@ void keep_element_state(const ElementArrays& a, std::size_t e, const deck::FemSe
   a.time_step[e] = out.time_step;
 }
 
-double advance_material_point(const ElementArrays& a, std::size_t k, const ElementStep& step, const double* L,
-                              double new_density, double q_mid, double length, double lighting_time) {
+double advance_material_point(const ElementArrays& a, std::size_t k, std::size_t e, const ElementStep& step,
+                              const double* L, double new_density, double q_mid, double length) {
   material::PointState s = a.load(k);
   s.internal_energy -= q_mid * (1.0 / new_density - 1.0 / s.density);
-  const material::PointContext context{step.time, lighting_time, length};
+  material::PointContext context{step.time, a.lighting_time[e], length};
+  context.size = std::cbrt(a.reference_volume[e]);
   const double c = material::update_material_point(step.model, L, step.dt, new_density, context, s);
   a.store(k, s);
   return c;

@@ -17,7 +17,7 @@ namespace hvi::fem {
 // point k = points * element + g.
 struct ElementArrays {
   int points = 1;
-  double *mass, *volume, *sound_speed, *hourglass_stress, *lighting_time, *bulk_viscosity, *time_step;
+  double *mass, *reference_volume, *volume, *sound_speed, *hourglass_stress, *lighting_time, *bulk_viscosity, *time_step;
   double *density, *internal_energy, *pressure, *stress_dev, *plastic_strain, *plastic_strain_rate;
   double *temperature, *damage, *plastic_work, *critical_work, *burn_fraction;
   std::uint8_t* failed;
@@ -46,11 +46,12 @@ struct ElementOutcome {
   double plastic_strain = 0.0;  // mean over the points
 };
 
-// Advances material point k to new_density: first the bulk-viscosity work -q_mid d(1/rho) (q_mid the
-// mean of the element's last and new q), then the shared material update. Returns the new
-// longitudinal sound speed.
-double advance_material_point(const ElementArrays& a, std::size_t k, const ElementStep& step, const double* L,
-                              double new_density, double q_mid, double length, double lighting_time);
+// Advances material point k of element e to new_density: first the bulk-viscosity work -q_mid d(1/rho)
+// (q_mid the mean of the element's last and new q), then the shared material update, with `length`
+// the element's current characteristic length (the burn front's width) and V0^(1/3) its size for the
+// regularised failure strain. Returns the new longitudinal sound speed.
+double advance_material_point(const ElementArrays& a, std::size_t k, std::size_t e, const ElementStep& step,
+                              const double* L, double new_density, double q_mid, double length);
 
 // Adds the Flanagan-Belytschko hourglass forces of step.settings (viscous or stiffness form) on the
 // configuration step.x, whose hourglass shape vectors and volume the caller gives, to force;

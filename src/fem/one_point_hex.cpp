@@ -69,7 +69,7 @@ ElementOutcome calc_one_point_hex(const ElementStep& step, const ElementArrays& 
   // Its material point: the first of the element's points in a set that stores 8 (B-bar bodies in the
   // model), copied to the other 7 so that every reader of the points sees this element's state.
   const std::size_t k = static_cast<std::size_t>(a.points) * e;
-  const double c = advance_material_point(a, k, step, L, density, q_mid, length, a.lighting_time[e]);
+  const double c = advance_material_point(a, k, e, step, L, density, q_mid, length);
   if (a.points > 1) {
     const material::PointState state = a.load(k);
     for (int g = 1; g < a.points; ++g) a.store(k + g, state);

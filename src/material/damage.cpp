@@ -18,6 +18,19 @@ double damage_coupling(const deck::DamageParams& params, double damage) {
   return std::max(0.0, coupling);
 }
 
+// Crack band (Bazant and Oh's argument, applied to ductile failure): once the strain localises, at
+// about eps_loc, the rest of the deformation to fracture concentrates in a band one point wide, and what
+// the material fixes is the band's opening to fracture, (eps_f - eps_loc) h_ref at the size h_ref the
+// constants were fitted at, not the strain. A point of size h reaches the same opening at
+// eps_loc + (eps_f - eps_loc) h_ref / h: the energy a band dissipates to fracture no longer falls with
+// the mesh. Below eps_loc the strain is uniform and needs no scaling.
+double regularised_failure_strain(const deck::DamageParams& params, double failure_strain, double size) {
+  if (!(params.regularisation_length > 0.0) || !(size > 0.0) || !(failure_strain > params.localisation_strain))
+    return failure_strain;
+  return params.localisation_strain +
+         (failure_strain - params.localisation_strain) * params.regularisation_length / size;
+}
+
 void accumulate_damage(const MaterialModel& model, const DamageInput& in, DamageState& state) {
   using deck::DamageKind;
   const deck::DamageParams& params = model.damage;

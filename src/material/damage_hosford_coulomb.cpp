@@ -26,7 +26,7 @@ double hosford_coulomb_damage_rate(const deck::DamageParams& params, const Damag
   // A bracket <= 0 (strong compression) has no finite failure strain: no damage.
   if (!(bracket > 0.0)) return 0.0;
   const double eps_f = params.hc_b * std::pow(1.0 + c, 1.0 / n) * std::pow(bracket, -1.0 / n);
-  return 1.0 / eps_f;
+  return 1.0 / regularised_failure_strain(params, eps_f, in.size);
 }
 
 }  // namespace hvi::material::detail

@@ -51,6 +51,8 @@ double johnson_cook_damage_rate(const MaterialModel& model, const DamageInput& i
   // plastic increment would fail the point: the tension behind a reflected shock then fails whole
   // layers at small strain. The bound keeps such points to a failure strain (docs/deck.md).
   eps_f = std::max(eps_f, p.minimum_failure_strain);
+  // The bound belongs to the constants, so it applies at their size: the regularisation comes after.
+  eps_f = regularised_failure_strain(p, eps_f, in.size);
   return eps_f > 0.0 ? 1.0 / eps_f : HUGE_VAL;
 }
 

@@ -98,6 +98,7 @@ double update_material_point(const MaterialModel& model, const double* L, double
       in.plastic_strain_rate = state.plastic_strain_rate;
       in.temperature = state.temperature;
       in.flow_stress = plastic.mean_flow_stress;
+      in.size = context.size;
       accumulate_damage(model, in, state.damage);
     }
   }

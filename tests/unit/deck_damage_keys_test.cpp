@@ -180,6 +180,27 @@ TEST(DeckDamageKeys, KeyOfAnotherModelIsNamedSo) {
                                       "'cockcroft_latham'"));
 }
 
+// The crack-band keys belong to the strain-based models; eps_loc means nothing without h_ref.
+TEST(DeckDamageKeys, RegularisationKeys) {
+  std::vector<std::string> lines = kValidKinds.at("hosford_coulomb");
+  lines.push_back("regularisation_length = 0.5e-3");
+  lines.push_back("localisation_strain = 0.15");
+  const DamageParams hc = steel_with(lines).damage;
+  EXPECT_EQ(hc.regularisation_length, 0.5e-3);
+  EXPECT_EQ(hc.localisation_strain, 0.15);
+  const DamageParams plain = steel_with(kValidKinds.at("johnson_cook")).damage;
+  EXPECT_EQ(plain.regularisation_length, 0.0);
+  EXPECT_EQ(plain.localisation_strain, 0.0);
+
+  const auto alone = kind_with("johnson_cook", "localisation_strain = 0.1");
+  expect_error(alone, at_value_of_last(alone, "needs regularisation_length (the size the failure strain holds at)"));
+  const auto negative = kind_with("johnson_cook", "localisation_strain = -0.1");
+  expect_error(negative, at_value_of_last(negative, "must be >= 0, got -0.1"));
+  const auto other = kind_with("lemaitre", "regularisation_length = 1e-3");
+  expect_error(other, at_value_of_last(other, "'regularisation_length' is a key of damage kind 'johnson_cook' or "
+                                              "'hosford_coulomb', not of 'lemaitre'"));
+}
+
 TEST(DeckDamageKeys, MissingRequiredKeys) {
   const std::map<std::string, std::vector<std::string>> required = {
       {"johnson_cook", {"D1", "D2", "D3"}},
@@ -219,6 +240,8 @@ TEST(DeckDamageKeys, RangesOfTheModelKeys) {
       {"rittel", "b = 0", "must be > 0, got 0"},
       {"cockcroft_latham", "critical_work = -1e9", "must be > 0, got -1e+09"},
       {"johnson_cook", "minimum_failure_strain = 0", "must be > 0, got 0"},
+      {"johnson_cook", "regularisation_length = 0", "must be > 0, got 0"},
+      {"hosford_coulomb", "regularisation_length = -1e-3", "must be > 0, got -0.001"},
       {"hosford_coulomb", "a = 0.5", "must be >= 1, got 0.5"},
       {"hosford_coulomb", "b = 0", "must be > 0, got 0"},
       {"hosford_coulomb", "c = -0.1", "must be >= 0, got -0.1"},

@@ -161,6 +161,38 @@ TEST(FemErosion, LimitsAndMaterialFailureErode) {
   }
 }
 
+// The element's size V0^(1/3) reaches the regularised failure strain (damage.hpp): a cube of edge
+// 0.5 m in simple shear with a Johnson-Cook failure strain of 0.05 fails at eps_p = 0.05 as fitted, and
+// at 0.05 * 1 / 0.5 = 0.1 when the fit holds at h_ref = 1 m (eps_loc 0). Each step adds about 6e-4.
+TEST(FemErosion, FailureStrainScalesWithTheElementSize) {
+  std::vector<double> x0 = hvi::test::as_positions(hvi::test::distorted_hex(0.0));
+  for (double& xk : x0) xk *= 0.5;
+  std::vector<double> shear(24, 0.0);
+  for (int I = 0; I < 8; ++I) shear[3 * I] = 1e4 * x0[3 * I + 1];  // shear rate 1e4 1/s
+  const auto strain_at_failure = [&](double regularisation_length) {
+    hvi::material::MaterialModel steel = hvi::test::plastic_steel();
+    steel.damage.kind = hvi::deck::DamageKind::JohnsonCook;
+    steel.damage.D1 = 0.05;
+    steel.damage.regularisation_length = regularisation_length;
+    const std::vector<hvi::material::MaterialModel> materials = {steel};
+    hvi::fem::ElementSet el = hvi::test::element_set(hvi::test::kOneHex, x0, materials);
+    std::vector<double> x = x0, f(24, 0.0);
+    const double dt = 1e-7;
+    const auto in = pass_input(x, shear, dt, materials, 1);
+    for (int step = 0; step < 400 && el.u8(el.col.eroded)[0] == 0; ++step) {
+      for (int k = 0; k < 24; ++k) x[k] += dt * shear[k];
+      hvi::fem::calc_forces_for_elements(in, el, f);
+    }
+    EXPECT_EQ(el.u8(el.col.eroded)[0], hvi::fem::kErodedFailed);
+    return el.f64(el.col.plastic_strain)[0];
+  };
+  const double fitted = strain_at_failure(0.0), regularised = strain_at_failure(1.0);
+  EXPECT_GE(fitted, 0.05);
+  EXPECT_LT(fitted, 0.05 + 1e-3);
+  EXPECT_GE(regularised, 0.1);
+  EXPECT_LT(regularised, 0.1 + 1e-3);
+}
+
 // 2^3 box of edge-0.5 elements (the centre node moved), steel: every node gets 1/8 of each element
 // around it (the centre node of all eight, a corner node of one), the total is rho0 V. Eroding all
 // elements but one leaves the nodes of that one active.

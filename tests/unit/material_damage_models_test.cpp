@@ -176,6 +176,46 @@ TEST(DamageJohnsonCook, MinimumFailureStrainBoundsTheFit) {
   EXPECT_NEAR(strained(steel(p), tension(1e9, 0.0), 0.05, 100).damage, 0.05 / 0.68, 1e-12);
 }
 
+// ---------------------------------------------------------------- crack-band regularisation
+
+// eps_f(h) = eps_loc + (eps_f - eps_loc) h_ref / h. A constant JC failure strain 0.5 (D2 = 0), fitted
+// at h_ref = 1 mm, localising at 0.1: an element of 0.5 mm fails at 0.1 + 0.4 * 2 = 0.9, one of 2 mm
+// at 0.1 + 0.4 / 2 = 0.3; at 1 mm and for a point without a size (0) the fit holds as it is.
+TEST(DamageRegularisation, CrackBandScalesTheStrainAfterLocalisation) {
+  DamageParams p;
+  p.kind = DamageKind::JohnsonCook;
+  p.D1 = 0.5;
+  p.regularisation_length = 1e-3, p.localisation_strain = 0.1;
+  const auto damage_at = [&](double size) {
+    DamageInput in = tension(1e9, 1.0 / 3.0);
+    in.size = size;
+    return strained(steel(p), in, 0.05, 10).damage;
+  };
+  EXPECT_NEAR(damage_at(0.5e-3), 0.05 / 0.9, 1e-14);
+  EXPECT_NEAR(damage_at(2e-3), 0.05 / 0.3, 1e-14);
+  EXPECT_NEAR(damage_at(1e-3), 0.05 / 0.5, 1e-14);
+  EXPECT_NEAR(damage_at(0.0), 0.05 / 0.5, 1e-14);
+  // A failure strain at or below the localisation strain does not localise first: unscaled.
+  p.localisation_strain = 0.6;
+  EXPECT_NEAR(damage_at(0.5e-3), 0.05 / 0.5, 1e-14);
+  // Without regularisation_length the size changes nothing.
+  p.regularisation_length = 0.0, p.localisation_strain = 0.0;
+  EXPECT_NEAR(damage_at(0.5e-3), 0.05 / 0.5, 1e-14);
+}
+
+// The bound of the 6061-T6 fit (0.2 at eta = 2, see above) is the fit's own, so it is scaled too:
+// at h = h_ref / 2 with eps_loc = 0.1, eps_f = 0.1 + 0.1 * 2 = 0.3.
+TEST(DamageRegularisation, AppliesAfterTheMinimumFailureStrain) {
+  DamageParams p;
+  p.kind = DamageKind::JohnsonCook;
+  p.D1 = -0.77, p.D2 = 1.45, p.D3 = -0.47;
+  p.minimum_failure_strain = 0.2;
+  p.regularisation_length = 0.4e-3, p.localisation_strain = 0.1;
+  DamageInput in = tension(1e9, 2.0);
+  in.size = 0.2e-3;
+  EXPECT_NEAR(strained(steel(p), in, 0.05, 100).damage, 0.05 / 0.3, 1e-12);
+}
+
 // No deviator (sigma_eq = 0) under hydrostatic tension: eta is limited (here to 100) instead of
 // dividing by zero, giving the smallest failure strain D1 + D2 exp(100 D3).
 TEST(DamageJohnsonCook, HydrostaticTensionHasAFiniteFailureStrain) {
@@ -338,6 +378,16 @@ TEST(DamageHosfordCoulomb, UniaxialCompressionFailureStrainByHand) {
   EXPECT_NEAR(eps_f, 2.176441, 1e-6);
   const MaterialModel m = steel(hosford_coulomb());
   EXPECT_NEAR(strained(m, principal_stress(-1e9, 0.0, 0.0), 0.4, 200).damage, 0.4 / eps_f, 1e-7);
+}
+
+// Hosford-Coulomb's failure strain is regularised the same way: in uniaxial tension eps_f = b = 0.8,
+// at h = h_ref / 4 with eps_loc = 0.2 it is 0.2 + 0.6 * 4 = 2.6.
+TEST(DamageHosfordCoulomb, RegularisedByTheSize) {
+  DamageParams p = hosford_coulomb();
+  p.regularisation_length = 1e-3, p.localisation_strain = 0.2;
+  DamageInput in = tension(1e9, 1.0 / 3.0);
+  in.size = 0.25e-3;
+  EXPECT_NEAR(strained(steel(p), in, 0.4, 200).damage, 0.4 / 2.6, 1e-7);
 }
 
 // ---------------------------------------------------------------- through update_material_point

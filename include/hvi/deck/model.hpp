@@ -160,6 +160,11 @@ struct DamageParams {
   std::optional<double> strain_rate_ref, T_melt, T_room;
   // johnson_cook: eps_f is at least this (LS-DYNA's EFMIN); 0: no bound, an eps_f <= 0 fails at once.
   double minimum_failure_strain = 0.0;
+  // johnson_cook, hosford_coulomb: the failure strain regularised by the point's size h (crack band,
+  // docs/deck.md [damage]): eps_f(h) = eps_loc + (eps_f - eps_loc) regularisation_length / h where
+  // eps_f > eps_loc = localisation_strain. regularisation_length 0: no regularisation.
+  double regularisation_length = 0.0;    // h_ref (m), the size the constants hold at
+  double localisation_strain = 0.0;      // eps_loc, the strain at which the band forms
   double critical_damage = 1.0;          // D_c: failure at D >= D_c (Lemaitre's D_c; 1 for the others)
   double S = 0.0, t = 1.0;               // lemaitre (4.1.16-17): S in Pa
   double critical_strain = 0.0, fracture_energy = 0.0, b = 1.0;  // rittel (4.1.18-21): alpha, W_frac (J/m^3), b

@@ -31,7 +31,14 @@ struct DamageInput {
   double plastic_strain_rate = 0.0;
   double temperature = 0.0;
   double flow_stress = 0.0;     // mean flow stress over the increment (coupled), for the plastic work
+  double size = 0.0;            // the point's initial size h (m): element V0^(1/3), particle spacing;
+                                // 0: a point without one (hvi material), taken at regularisation_length
 };
+
+// The failure strain of a strain-based model (johnson_cook, hosford_coulomb) at the point's size:
+// crack-band regularisation eps_loc + (eps_f - eps_loc) h_ref / h for eps_f > eps_loc (docs/deck.md
+// [damage]); eps_f itself without regularisation_length or without a size.
+double regularised_failure_strain(const deck::DamageParams& params, double failure_strain, double size);
 
 // Damage-plasticity coupling C_D = 1 - D^(1/c) (2.3.27); 1 when coupling is off (c = 0). Rittel's
 // model softens by its own factor 1 - D^b as well (4.1.19): C_D = (1 - D^b)(1 - D^(1/c)).

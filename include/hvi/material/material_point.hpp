@@ -28,6 +28,9 @@ struct PointContext {
   // The internal energy is advanced elsewhere (SPH's compatible update, sph/pair_work.hpp): the
   // update leaves it as it is and takes the pressure from it.
   bool energy_from_pairs = false;
+  // The point's initial size, which does not shrink as the point is crushed: the h of the regularised
+  // failure strain (damage.hpp). Element V0^(1/3), particle spacing; 0: none (hvi material).
+  double size = 0.0;
 };
 
 // Advances `state` over dt with velocity gradient L (row-major L_ij = dv_i/dx_j, taken at the
