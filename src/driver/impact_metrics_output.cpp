@@ -196,11 +196,8 @@ std::vector<Metric> impactor_metrics(Simulation& sim, LeadingPiece& lead) {
 
 // Crater and bulge of the target from the displacements of its intact particles (or nodes) that
 // started on its impacted (front) and opposite (rear) faces.
-std::vector<Metric> crater_metrics(Simulation& sim) {
-  const deck::Model& model = sim.model();
-  const deck::MetricsSettings& m = model.metrics;
-  const Vec3 d = *m.direction;
-  const BodyPoints points = points_of(sim, m.target);
+std::vector<Metric> crater_metrics(Simulation& sim, const BodyPoints& points) {
+  const Vec3 d = *sim.model().metrics.direction;
   const auto extent = analysis::extent_along(points.initial, points.all, d, sim.comm());
   double depth[2] = {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   for (std::size_t i = 0; i < points.all.size(); ++i) {
@@ -228,11 +225,10 @@ std::vector<Metric> crater_metrics(Simulation& sim) {
 // Something has gone through when the plug's centre of mass, or the leading end of the impactor's
 // largest piece moving along d faster than the plate, lies beyond the plate's farthest point
 // along d. Only the heaviest kMaxPieces pieces are looked at: a plug lighter than those is debris.
-std::vector<Metric> perforation_metrics(Simulation& sim, const LeadingPiece& lead) {
+std::vector<Metric> perforation_metrics(Simulation& sim, const BodyPoints& points, const LeadingPiece& lead) {
   constexpr std::int64_t kMaxPieces = 64;
   const deck::Model& model = sim.model();
   const Vec3 d = *model.metrics.direction;
-  const BodyPoints points = points_of(sim, model.metrics.target);
   const BodyPieces pieces = pieces_of(sim, model.metrics.target);
   const analysis::FragmentResult& found = pieces.found;
   const std::int64_t count = std::min(found.fragments, kMaxPieces);
@@ -302,8 +298,9 @@ void write_impact_metrics(Simulation& sim, const std::string& history, const std
   if (model.metrics.impactor >= 0)
     for (Metric& metric : impactor_metrics(sim, lead)) metrics.push_back(std::move(metric));
   if (model.metrics.target >= 0) {
-    for (Metric& metric : crater_metrics(sim)) metrics.push_back(std::move(metric));
-    for (Metric& metric : perforation_metrics(sim, lead)) metrics.push_back(std::move(metric));
+    const BodyPoints target = points_of(sim, model.metrics.target);
+    for (Metric& metric : crater_metrics(sim, target)) metrics.push_back(std::move(metric));
+    for (Metric& metric : perforation_metrics(sim, target, lead)) metrics.push_back(std::move(metric));
   }
   write_on_root(sim.comm(), [&] { write_csv(path, metrics); });
 }

@@ -10,6 +10,10 @@
 #     67.9 mg; the elements that erode in the band take part of it), it moves ahead of the cylinder,
 #     the cylinder keeps less than the momentum bound m v0 / (m + m_plug), and its residual velocity
 #     is within 5 % of Recht-Ipson's m / (m + m_plug) sqrt(v0^2 - v_bl^2) with v_bl = 205 m/s;
+#   - mesh convergence with the regularised failure strain (docs/deck.md [damage]: h_ref 0.4 mm,
+#     eps_loc 0.03): at 300 m/s the residual velocity on 0.4 and 0.3 mm meshes agrees within 3 %
+#     (measured 177.6 and 180.3 m/s; 0.2 mm: see docs/measurements.md "Failure that converges with the
+#     mesh"). Without the regularisation it does not: 202.2 and 218.0 m/s, the finer band failing sooner;
 #   - the same plate as SPH particles (0.4 mm lattice, 6320 particles; pieces are its fragments):
 #     100 m/s stopped, 600 m/s perforated with a plug of 0.45-1.2 of the hand value (the failed
 #     particles around the plug, about a spacing wide, are dust: a plug of radius r - 1.5 spacings
@@ -23,14 +27,21 @@ WORK=${3:?work dir}
 MPIEXEC=${4:?mpiexec}
 PYTHON=/usr/bin/python3
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
-run() {  # speed end ranks name [sph]
+REGULARISED='s/minimum_failure_strain = 0.2 }/minimum_failure_strain = 0.2, regularisation_length = 0.4e-3, localisation_strain = 0.03 }/'
+run() {  # speed end ranks name [sph | SED expression]
   sed -e "s/SPEED/$1/; s/END/$2/" "$SRC/tests/data/decks/perforation_fem.toml" > "$4.toml"
-  [[ ${5:-} == sph ]] && sed -i '/^name = "plate"/,/^spacing/ s/^method = "fem"/method = "sph"/' "$4.toml"
+  if [[ ${5:-} == sph ]]; then
+    sed -i '/^name = "plate"/,/^spacing/ s/^method = "fem"/method = "sph"/' "$4.toml"
+  elif [[ -n ${5:-} ]]; then
+    sed -i "$5" "$4.toml"
+  fi
   "$MPIEXEC" --oversubscribe -n "$3" "$HVI" run "$4.toml" --out "$4" > "$4.log" 2>&1 ||
     { tail -20 "$4.log"; echo "FAIL: $4 did not run to its end"; exit 1; }
 }
 run 100 30e-6 2 below
 run 600 20e-6 2 above
+run 300 30e-6 2 regularised_0.4 "$REGULARISED"
+run 300 30e-6 2 regularised_0.3 "$REGULARISED; s/spacing = 0.4e-3/spacing = 0.3e-3/g"
 run 100 30e-6 2 below_sph sph
 run 600 20e-6 2 above_sph sph
 "$PYTHON" - <<'PYTHON'
@@ -63,6 +74,12 @@ check(v_r < bound, f"600 m/s: residual velocity {v_r:.1f} m/s below the momentum
 recht_ipson = m / (m + plug) * math.sqrt(v0**2 - v_bl**2)
 check(abs(v_r / recht_ipson - 1) < 0.05, f"600 m/s: residual velocity {v_r:.1f} m/s within 5 % of Recht-Ipson "
       f"{recht_ipson:.1f} m/s (v_bl {v_bl:.0f} m/s)")
+coarse = {k: float(v) for k, v in metrics("regularised_0.4").items()}
+fine = {k: float(v) for k, v in metrics("regularised_0.3").items()}
+check(coarse["perforated"] == 1 and fine["perforated"] == 1, "300 m/s, regularised: perforated on 0.4 and 0.3 mm")
+change = fine["residual_velocity"] / coarse["residual_velocity"] - 1
+check(abs(change) < 0.03, f"300 m/s, regularised: residual velocity {coarse['residual_velocity']:.1f} m/s (0.4 mm), "
+      f"{fine['residual_velocity']:.1f} m/s (0.3 mm): {100 * change:+.1f} % (within 3 %)")
 sph = {k: float(v) for k, v in metrics("below_sph").items()}
 check(sph["perforated"] == 0 and math.isnan(sph["plug_mass"]),
       f"SPH plate, 100 m/s: not perforated ({sph['perforated']:g}), no plug ({sph['plug_mass']:g})")
