@@ -70,9 +70,15 @@ TEST(DeckHybridPlate, ExpandsIntoACoreAndARingTiedTogether) {
   // The core and the ring are tied; the sphere meets the core by particle penalty, the ring by
   // segment penalty.
   for (const ContactPair& pair : model.contacts) {
-    if (pair.first == hybrid.core && pair.second == hybrid.ring) EXPECT_EQ(pair.kind, ContactKind::Tied);
-    if (pair.first == 0 && pair.second == hybrid.core) EXPECT_TRUE(pair.particle_penalty());
-    if (pair.first == 0 && pair.second == hybrid.ring) EXPECT_TRUE(pair.segment_penalty());
+    if (pair.first == hybrid.core && pair.second == hybrid.ring) {
+      EXPECT_EQ(pair.kind, ContactKind::Tied);
+    }
+    if (pair.first == 0 && pair.second == hybrid.core) {
+      EXPECT_TRUE(pair.particle_penalty());
+    }
+    if (pair.first == 0 && pair.second == hybrid.ring) {
+      EXPECT_TRUE(pair.segment_penalty());
+    }
   }
   ASSERT_EQ(model.boundaries.size(), 2u) << "the clamp reaches both parts";
   EXPECT_EQ(model.boundaries[0].body, hybrid.core);
@@ -89,8 +95,12 @@ TEST(DeckHybridPlate, ContactEntriesReachTheParts) {
       EXPECT_DOUBLE_EQ(pair.contact_distance, 1.2);
       EXPECT_DOUBLE_EQ(pair.friction, 0.1);
     }
-    if (pair.first == 0 && pair.second == 2) EXPECT_DOUBLE_EQ(pair.friction, 0.1);
-    if (pair.first == 1 && pair.second == 2) EXPECT_DOUBLE_EQ(*pair.tie_tolerance, 5e-4);
+    if (pair.first == 0 && pair.second == 2) {
+      EXPECT_DOUBLE_EQ(pair.friction, 0.1);
+    }
+    if (pair.first == 1 && pair.second == 2) {
+      EXPECT_DOUBLE_EQ(*pair.tie_tolerance, 5e-4);
+    }
   }
 }
 

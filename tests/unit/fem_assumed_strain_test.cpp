@@ -96,8 +96,9 @@ TEST(FemAssumedStrain, EqualsBBarOnAParallelepiped) {
     const auto ep_as = as.elements.f64(as.elements.col.plastic_strain);
     const auto ep_bbar = bbar.elements.f64(bbar.elements.col.plastic_strain);
     for (int g = 0; g < 8; ++g) EXPECT_NEAR(ep_as[g], ep_bbar[g], 1e-12) << g;
-    if (m.strength.kind != hvi::deck::StrengthKind::Elastic)
+    if (m.strength.kind != hvi::deck::StrengthKind::Elastic) {
       EXPECT_GT(*std::max_element(ep_as.begin(), ep_as.end()), 1e-4);
+    }
   }
   std::vector<double> stress(48);
   for (int k = 0; k < 48; ++k) stress[k] = 1e8 * hvi::test::hash_unit(k, 3);
