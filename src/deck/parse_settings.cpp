@@ -39,9 +39,11 @@ OutputSettings parse_output(const TableReader& output) {
 }
 
 CheckpointSettings parse_checkpoint(const TableReader& checkpoint) {
-  checkpoint.reject_unknown_keys({"interval", "keep"});
+  checkpoint.reject_unknown_keys({"interval", "wall_interval", "keep"});
   CheckpointSettings settings;
   settings.interval = checkpoint.optional_number("interval", Range::above(0));
+  settings.wall_interval =
+      checkpoint.optional_number("wall_interval", Range::at_least(0)).value_or(settings.wall_interval);
   if (auto keep = checkpoint.optional_integer("keep", Range::closed(1, 1e6)))
     settings.keep = static_cast<int>(*keep);
   return settings;

@@ -49,12 +49,36 @@ void stop_on_signals() {
   std::signal(SIGINT, request_stop);
 }
 
-// The signal some rank received (the largest number), the same on every rank. Collective.
-int agreed_stop_signal(MPI_Comm comm) {
-  int local = stop_signal, global = 0;
-  MPI_Allreduce(&local, &global, 1, MPI_INT, MPI_MAX, comm);
-  return global;
+// What the ranks agree on at the start of a step, in one collective: the signal some rank
+// received (the largest number), and whether rank 0's wall clock says a checkpoint is due (one
+// clock decides, so that the ranks cannot disagree).
+struct StepRequests {
+  int signal = 0;
+  bool checkpoint = false;
+};
+StepRequests agreed_step_requests(MPI_Comm comm, bool checkpoint_due_here) {
+  int local[2] = {stop_signal, checkpoint_due_here ? 1 : 0}, global[2] = {0, 0};
+  MPI_Allreduce(local, global, 2, MPI_INT, MPI_MAX, comm);
+  return {global[0], global[1] != 0};
 }
+
+// Rank 0's wall clock since the last checkpoint (or the start), against [checkpoint] wall_interval.
+class WallCheckpointClock {
+ public:
+  WallCheckpointClock(double interval, MPI_Comm comm) : interval_(interval) {
+    int rank = 0;
+    MPI_Comm_rank(comm, &rank);
+    decides_ = rank == 0 && interval > 0.0;
+    restart();
+  }
+  bool due() const { return decides_ && MPI_Wtime() - since_ >= interval_; }
+  void restart() { since_ = MPI_Wtime(); }
+
+ private:
+  double interval_;
+  bool decides_ = false;
+  double since_ = 0.0;
+};
 
 deck::FileReader collective_reader(MPI_Comm comm) {
   return [comm](const std::string& path) { return parallel::read_file_on_root(path, comm); };
@@ -438,20 +462,25 @@ int run(const RunOptions& options, MPI_Comm comm) {
     const Clock& c = sim.clock();
     return c.time >= model.run.end_time * (1.0 - 1e-12) || (model.run.max_steps && c.step >= *model.run.max_steps);
   };
+  WallCheckpointClock wall_checkpoint(model.checkpoint.wall_interval, comm);
   try {
     if (first_pass_failure) throw *first_pass_failure;
     while (true) {
       const bool last = finished();
       const Clock& clock = sim.clock();
-      if (const int signal = agreed_stop_signal(comm); signal != 0 && !last) {
+      const StepRequests requests = agreed_step_requests(comm, wall_checkpoint.due());
+      if (const int signal = requests.signal; signal != 0 && !last) {
         log_info(std::string("stopping on ") + (signal == SIGTERM ? "SIGTERM" : signal == SIGINT ? "SIGINT" : "a signal") +
                  " at step " + std::to_string(clock.step) + ", t " + format_seconds(clock.time) +
                  ": a checkpoint to resume from follows (hvi run DECK --restart CHECKPOINT)");
         outputs.write_checkpoint(sim, digest);
         return kExitStopped;
       }
-      if (clock.step > first_step && (last || schedule.checkpoint_due(clock.time, model.checkpoint)))
+      if (clock.step > first_step && (last || schedule.checkpoint_due(clock.time, model.checkpoint) ||
+                                      requests.checkpoint)) {
         outputs.write_checkpoint(sim, digest);
+        wall_checkpoint.restart();
+      }
       if (fault) inject_fault(*fault, sim, rank);
       if (!forces_ready) sim.compute_forces();  // decides dt^{n+1/2}
       forces_ready = false;

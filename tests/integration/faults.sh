@@ -7,7 +7,9 @@
 #   - the same on 1 rank;
 #   - an exception on rank 1 of 2 (throw:1:25, as an allocation failure would): every rank stops
 #     within 60 s with a non-zero exit code, run.log and stderr say which rank failed and why, and
-#     the last checkpoint restarts exactly;
+#     the last checkpoint restarts exactly. The deck has no checkpoint interval but a wall-clock
+#     one ([checkpoint] wall_interval, here shorter than a step): its last checkpoint is that of
+#     step 25, the step the exception came in;
 #   - kill -9 of one rank, and of the whole job, while a checkpoint is being written (its .tmp
 #     exists): the newest complete checkpoint restarts exactly, the half-written one is never
 #     taken for a checkpoint.
@@ -23,6 +25,7 @@ source "$SRC/tests/support/integration.sh"
 # The block with a checkpoint every step (the newest kept).
 steel_block 8 "[checkpoint]" "interval = 1e-12" "keep = 1" >small.toml
 steel_block 40 "[checkpoint]" "interval = 1e-12" "keep = 1" >large.toml
+steel_block 8 "[checkpoint]" "wall_interval = 1e-9" "keep = 1" >wall_clock.toml
 
 # reference DECK RANKS STEP: the last history row of an uninterrupted run to STEP.
 reference() {
@@ -46,11 +49,12 @@ expect_exact_restart() {
     fail "$label: the restart from $checkpoint does not end with the uninterrupted run's history row at step $until"
 }
 
-# run_with_fault LABEL RANKS FAULT EXPECTED_CODE: small.toml to step 40 with HVI_INJECT_FAULT=FAULT.
+# run_with_fault LABEL RANKS FAULT EXPECTED_CODE [DECK]: DECK (small.toml) to step 40 with
+# HVI_INJECT_FAULT=FAULT.
 run_with_fault() {
-  local label=$1 ranks=$2 fault=$3 expected=$4 out=out_${1// /_} code=0
+  local label=$1 ranks=$2 fault=$3 expected=$4 deck=${5:-small.toml} out=out_${1// /_} code=0
   local start=$SECONDS
-  HVI_INJECT_FAULT=$fault timeout 60 "$MPIEXEC" --oversubscribe -n "$ranks" "$HVI" run small.toml --out "$out" \
+  HVI_INJECT_FAULT=$fault timeout 60 "$MPIEXEC" --oversubscribe -n "$ranks" "$HVI" run "$deck" --out "$out" \
     --max-steps 40 >"$out.log" 2>&1 || code=$?
   ((code != 124)) || { fail "$label: the ranks did not stop within 60 s"; return; }
   if [[ $expected == nonzero ]]; then
@@ -73,13 +77,16 @@ for ranks in 2 1; do
 done
 
 label="exception on rank 1 of 2"
-run_with_fault "$label" 2 "throw:1:25" nonzero
+run_with_fault "$label" 2 "throw:1:25" nonzero wall_clock.toml
 out=out_${label// /_}
 for where in "$out.log" "$out/run.log"; do
   grep -q "hvi: error on rank 1: injected fault (HVI_INJECT_FAULT) at step 25 (stopping every rank" "$where" ||
     fail "$label: $where does not say which rank failed and why"
 done
-expect_exact_restart "$label" small.toml 2 "$(ls "$out"/checkpoint_*.h5 | tail -n 1)"
+newest=$(ls "$out"/checkpoint_*.h5 | tail -n 1)
+[[ $newest == "$out/checkpoint_000000025.h5" ]] ||
+  fail "$label: the newest wall-clock checkpoint is ${newest:-none}, not that of step 25"
+expect_exact_restart "$label" wall_clock.toml 2 "$newest"
 
 # kill_during_checkpoint LABEL WHAT: large.toml on 2 ranks; once a checkpoint's .tmp exists, kill -9
 # the last rank (WHAT = rank) or every process of the job (WHAT = job). Tried up to 5 times until

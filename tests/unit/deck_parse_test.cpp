@@ -280,6 +280,16 @@ const char* const kMinimalDeck = R"([run]
 end_time = 1e-5
 )";
 
+TEST(DeckParse, WallClockCheckpointInterval) {
+  const auto parsed = [](const std::string& line) {
+    const std::string deck = std::string(kMinimalDeck) + "[checkpoint]\n" + line + "\n";
+    return parse_deck("runs/wall.toml", memory_reader({{"runs/wall.toml", deck}})).checkpoint.wall_interval;
+  };
+  EXPECT_EQ(parsed("wall_interval = 600"), 600.0);
+  EXPECT_EQ(parsed("wall_interval = 0"), 0.0);  // none
+  EXPECT_THROW(parsed("wall_interval = -1"), hvi::InputError);
+}
+
 TEST(DeckParse, MinimalDeckTakesDefaults) {
   const Model model = parse_deck("runs/minimal.toml", memory_reader({{"runs/minimal.toml", kMinimalDeck}}));
   EXPECT_EQ(model.title, "");
@@ -289,6 +299,7 @@ TEST(DeckParse, MinimalDeckTakesDefaults) {
   EXPECT_EQ(model.output.dir, "out/minimal");
   EXPECT_TRUE(model.output.fields.empty());
   EXPECT_FALSE(model.checkpoint.interval.has_value());
+  EXPECT_EQ(model.checkpoint.wall_interval, 3600.0);  // an hour of wall time at most lost to an exception
   EXPECT_EQ(model.checkpoint.keep, 2);
   EXPECT_EQ(model.sph.kernel, KernelKind::CubicSpline);
   EXPECT_EQ(model.sph.formulation, Formulation::Symmetric);

@@ -40,6 +40,9 @@ struct OutputSettings {
 
 struct CheckpointSettings {
   std::optional<double> interval;        // simulated time between checkpoints; one is always written at the end
+  // Wall-clock seconds between checkpoints (0: none), on rank 0's clock: the state an exception on
+  // one rank loses (it ends the job with MPI_Abort, docs/reliability.md) is never older than this.
+  double wall_interval = 3600.0;
   int keep = 2;                          // newest checkpoints kept on disk
 };
 
