@@ -17,7 +17,10 @@
 #   - the same plate as SPH particles (0.4 mm lattice, 6320 particles; pieces are its fragments):
 #     100 m/s stopped, 600 m/s perforated with a plug of 0.45-1.2 of the hand value (the failed
 #     particles around the plug, about a spacing wide, are dust: a plug of radius r - 1.5 spacings
-#     is 0.49 of it).
+#     is 0.49 of it);
+#   - the same plate as a hybrid plate (an SPH core of radius 4 mm tied to an FE ring, 16 mm square;
+#     [metrics] target means the core): 600 m/s perforated with a plug of 0.45-1.2 of the hand value
+#     ahead of the cylinder (measured: 42.7 mg at 535 m/s, the cylinder at 514 m/s, as the SPH plate).
 # Usage (tests/CMakeLists.txt): bash perforation.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
 # processors: 2
 set -u
@@ -27,6 +30,7 @@ WORK=${3:?work dir}
 MPIEXEC=${4:?mpiexec}
 PYTHON=/usr/bin/python3
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
+HYBRID='/^name = "plate"/,/^shape/ { /^method = "fem"/d; s/^shape = .*/shape = { kind = "hybrid_plate", size = [16e-3, 16e-3], thickness = 2e-3, core_radius = 4e-3, center = [0, 0, -1e-3] }/ }; s/radius = 9e-3, inner_radius/radius = 12e-3, inner_radius/'
 REGULARISED='s/minimum_failure_strain = 0.2 }/minimum_failure_strain = 0.2, regularisation_length = 0.4e-3, localisation_strain = 0.03 }/'
 run() {  # speed end ranks name [sph | SED expression]
   sed -e "s/SPEED/$1/; s/END/$2/" "$SRC/tests/data/decks/perforation_fem.toml" > "$4.toml"
@@ -44,6 +48,7 @@ run 300 30e-6 2 regularised_0.4 "$REGULARISED"
 run 300 30e-6 2 regularised_0.3 "$REGULARISED; s/spacing = 0.4e-3/spacing = 0.3e-3/g"
 run 100 30e-6 2 below_sph sph
 run 600 20e-6 2 above_sph sph
+run 600 20e-6 2 above_hybrid "$HYBRID"
 "$PYTHON" - <<'PYTHON'
 import csv, math
 def metrics(folder):
@@ -89,6 +94,13 @@ check(0.45 < sph["plug_mass"] / plug_hand < 1.2, f"SPH plate, 600 m/s: plug {sph
       f"{sph['plug_mass'] / plug_hand:.2f} of the hand value (0.45-1.2)")
 check(sph["plug_velocity"] > sph["residual_velocity"],
       f"SPH plate, 600 m/s: the plug ({sph['plug_velocity']:.0f} m/s) ahead of the cylinder ({sph['residual_velocity']:.0f} m/s)")
+hybrid = {k: float(v) for k, v in metrics("above_hybrid").items()}
+check(hybrid["perforated"] == 1, f"hybrid plate, 600 m/s: perforated ({hybrid['perforated']:g})")
+check(0.45 < hybrid["plug_mass"] / plug_hand < 1.2, f"hybrid plate, 600 m/s: plug {hybrid['plug_mass'] * 1e6:.1f} mg "
+      f"= {hybrid['plug_mass'] / plug_hand:.2f} of the hand value (0.45-1.2)")
+check(hybrid["plug_velocity"] > hybrid["residual_velocity"],
+      f"hybrid plate, 600 m/s: the plug ({hybrid['plug_velocity']:.0f} m/s) ahead of the cylinder "
+      f"({hybrid['residual_velocity']:.0f} m/s)")
 if failures:
     raise SystemExit(f"{len(failures)} check(s) failed")
 PYTHON
