@@ -16,12 +16,16 @@ struct DamageKindKeys {
 };
 
 const std::vector<DamageKindKeys> kDamageKinds = {
-    {"johnson_cook", DamageKind::JohnsonCook, {"D1", "D2", "D3", "D4", "D5", "strain_rate_ref", "T_melt", "T_room", "minimum_failure_strain",
-                                                     "regularisation_length", "localisation_strain"}},
+    {"johnson_cook",
+     DamageKind::JohnsonCook,
+     {"D1", "D2", "D3", "D4", "D5", "strain_rate_ref", "T_melt", "T_room", "minimum_failure_strain",
+      "regularisation_length", "localisation_strain"}},
     {"lemaitre", DamageKind::Lemaitre, {"critical_damage", "S", "t"}},
     {"rittel", DamageKind::Rittel, {"critical_strain", "fracture_energy", "b"}},
     {"cockcroft_latham", DamageKind::CockcroftLatham, {"critical_work"}},
-    {"hosford_coulomb", DamageKind::HosfordCoulomb, {"a", "b", "c", "n", "regularisation_length", "localisation_strain"}}};
+    {"hosford_coulomb",
+     DamageKind::HosfordCoulomb,
+     {"a", "b", "c", "n", "regularisation_length", "localisation_strain"}}};
 
 const std::vector<std::string_view> kCommonKeys = {"kind",     "triaxiality_cutoff", "threshold_strain",
                                                    "coupling", "initial_max",        "initial_length",

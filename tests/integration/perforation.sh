@@ -13,7 +13,8 @@
 #   - mesh convergence with the regularised failure strain (docs/deck.md [damage]: h_ref 0.4 mm,
 #     eps_loc 0.03): at 300 m/s the residual velocity on 0.4 and 0.3 mm meshes agrees within 3 %
 #     (measured 177.6 and 180.3 m/s; 0.2 mm: see docs/measurements.md "Failure that converges with the
-#     mesh"). Without the regularisation it does not: 202.2 and 218.0 m/s, the finer band failing sooner;
+#     mesh"; the cylinder's velocity has settled by 15 us, so those runs end at 16 us). Without the
+#     regularisation it does not: 202.2 and 218.0 m/s, the finer band failing sooner;
 #   - the same plate as SPH particles (0.4 mm lattice, 6320 particles; pieces are its fragments):
 #     100 m/s stopped, 600 m/s perforated with a plug of 0.45-1.2 of the hand value (the failed
 #     particles around the plug, about a spacing wide, are dust: a plug of radius r - 1.5 spacings
@@ -44,8 +45,8 @@ run() {  # speed end ranks name [sph | SED expression]
 }
 run 100 30e-6 2 below
 run 600 20e-6 2 above
-run 300 30e-6 2 regularised_0.4 "$REGULARISED"
-run 300 30e-6 2 regularised_0.3 "$REGULARISED; s/spacing = 0.4e-3/spacing = 0.3e-3/g"
+run 300 16e-6 2 regularised_0.4 "$REGULARISED"
+run 300 16e-6 2 regularised_0.3 "$REGULARISED; s/spacing = 0.4e-3/spacing = 0.3e-3/g"
 run 100 30e-6 2 below_sph sph
 run 600 20e-6 2 above_sph sph
 run 600 20e-6 2 above_hybrid "$HYBRID"
