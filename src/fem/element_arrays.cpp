@@ -76,7 +76,8 @@ double advance_material_point(const ElementArrays& a, std::size_t k, std::size_t
   material::PointState s = a.load(k);
   s.internal_energy -= q_mid * (1.0 / new_density - 1.0 / s.density);
   material::PointContext context{step.time, a.lighting_time[e], length};
-  context.size = std::cbrt(a.reference_volume[e]);
+  // Only the regularised failure strain reads the size: no cube root per point for other models.
+  if (step.model.damage.regularisation_length > 0.0) context.size = std::cbrt(a.reference_volume[e]);
   const double c = material::update_material_point(step.model, L, step.dt, new_density, context, s);
   a.store(k, s);
   return c;
