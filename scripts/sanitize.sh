@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds hvi and its tests with AddressSanitizer and UndefinedBehaviorSanitizer (HVI_SANITIZE) in
 # build-sanitize/ and runs ctest there; extra arguments go to ctest (e.g. -L unit, -L np2, -R fem).
-# scripts/test.sh runs the unit tests and every MPI test on 2 ranks here (-L 'unit|np2').
+# scripts/test.sh runs the unit tests and the MPI tests on 2 ranks here (-L 'unit|sanitized': all
+# but those that declare "// sanitized: no", tests/CMakeLists.txt).
 # Leak reports are off: Open MPI and PETSc keep allocations until exit by design. A sanitizer report
 # fails its test (no recovery).
 #
@@ -21,7 +22,11 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS
   { tail -30 "$build/configure.log"; exit 1; }
 # The executable and the tests, not the benchmarks.
 targets=(hvi hvi_unit_tests)
-for source in "$root"/tests/mpi/*.cpp; do targets+=("mpi_$(basename "$source" .cpp)"); done
+# SANITIZED_ONLY=1 (scripts/test.sh): not the MPI tests that declare "// sanitized: no".
+for source in "$root"/tests/mpi/*.cpp; do
+  [[ ${SANITIZED_ONLY:-0} == 1 ]] && grep -q '^// sanitized: no' "$source" && continue
+  targets+=("mpi_$(basename "$source" .cpp)")
+done
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]}" >"$build/build.log" 2>&1 ||
   { grep -m 20 -A 5 "error" "$build/build.log"; tail -5 "$build/build.log"; exit 1; }
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1

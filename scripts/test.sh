@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Builds hvi if needed (an up-to-date build is a no-op) and runs the test suite as CI does:
-#   1. the Release build (scripts/build.sh) with ctest: the unit tests, the MPI tests on 3 ranks
+#   1. the Release build (scripts/build.sh) with ctest: the unit tests, the MPI tests on 3 ranks,
+#      the 2-rank variants of the MPI tests that declare "// sanitized: no" (heavy physics cases)
 #      and the integration tests of the hvi executable;
 #   2. the AddressSanitizer + UndefinedBehaviorSanitizer build (scripts/sanitize.sh,
-#      build-sanitize/): the unit tests and every MPI test on 2 ranks. A sanitizer report fails
-#      its test.
+#      build-sanitize/): the unit tests and every other MPI test on 2 ranks (label "sanitized").
+#      A sanitizer report fails its test.
 # Every MPI test declares 2 ranks among its counts; its 1-rank variant (the same checks, serial)
 # runs with `scripts/test.sh -L np1`, or all of them with `scripts/test.sh -L mpi`. Both builds in
 # CI's 40 minutes need this split (docs/reliability.md "Sanitizers").
@@ -29,11 +30,11 @@ if (($#)); then
 fi
 
 start=$SECONDS
-(cd "$build" && ctest --output-on-failure --parallel "$(nproc)" -LE 'np1|np2')
+(cd "$build" && ctest --output-on-failure --parallel "$(nproc)" -LE 'np1|sanitized')
 status=$?
-echo "test: Release unit, 3-rank MPI and integration tests exit $status after $((SECONDS - start)) s"
+echo "test: Release unit, 3-rank and unsanitized 2-rank MPI, integration tests exit $status after $((SECONDS - start)) s"
 start=$SECONDS
-"$root/scripts/sanitize.sh" -L 'unit|np2'
+SANITIZED_ONLY=1 "$root/scripts/sanitize.sh" -L 'unit|sanitized'
 sanitized=$?
 echo "test: sanitized unit and 2-rank MPI tests exit $sanitized after $((SECONDS - start)) s (build included)"
 ((status == 0)) && status=$sanitized

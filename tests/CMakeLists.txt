@@ -29,7 +29,11 @@ add_test(NAME unit COMMAND hvi_unit_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINA
 set_tests_properties(unit PROPERTIES ENVIRONMENT "${HVI_TEST_ENV}" LABELS unit TIMEOUT 900)
 
 # MPI tests: one executable per tests/mpi/<name>.cpp, run once per declared rank count.
-# A file declares its rank counts in a comment line "// ranks: 1 2 3".
+# A file declares its rank counts in a comment line "// ranks: 1 2 3". CI runs every 2-rank
+# variant in the sanitized build (label "sanitized", scripts/test.sh), except for a file that
+# declares "// sanitized: no" with its reason: its 2-rank variant runs in CI's Release build
+# instead (a heavy physics case 4-7 times slower under the sanitizers, whose code paths smaller
+# sanitized tests cover; docs/reliability.md "Sanitizers").
 file(GLOB HVI_MPI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
 foreach(src ${HVI_MPI_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -39,14 +43,19 @@ foreach(src ${HVI_MPI_SOURCES})
   if(NOT rank_list)
     message(FATAL_ERROR "${src} must declare its rank counts in a line '// ranks: 1 2 3'")
   endif()
+  file(STRINGS ${src} sanitized_line REGEX "^// sanitized: no")
   add_executable(mpi_${name} ${src})
   target_link_libraries(mpi_${name} PRIVATE hvi_test_main)
   foreach(np ${rank_list})
+    set(labels "mpi;np${np}")
+    if(np EQUAL 2 AND NOT sanitized_line)
+      list(APPEND labels sanitized)
+    endif()
     add_test(NAME mpi.${name}.np${np}
              COMMAND ${HVI_MPIEXEC} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:mpi_${name}>
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(mpi.${name}.np${np} PROPERTIES ENVIRONMENT "${HVI_TEST_ENV}"
-                         LABELS "mpi;np${np}" TIMEOUT 900 PROCESSORS ${np})
+                         LABELS "${labels}" TIMEOUT 900 PROCESSORS ${np})
   endforeach()
 endforeach()
 

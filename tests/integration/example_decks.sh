@@ -1,24 +1,38 @@
 #!/usr/bin/env bash
-# Every example deck in decks/ still works (docs/design.md "Code style": examples are documentation and are run):
-# each decks/*.toml opens with a header comment, passes `hvi check`, and runs 5 steps on 2 ranks
-# with exit code 0, writing the docs/output.md files: output.xdmf, output_000000.h5 (start),
-# output_000001.h5 (end), history.csv (header + rows up to step 5), run.log (ending "done: 5 steps")
-# and the end-of-run checkpoint_000000005.h5; output.xdmf takes the particle or node positions of
-# both output files.
+# Every example deck in decks/ still works (docs/design.md "Code style": examples are documentation
+# and are run) and repeats bit for bit (issue 17, "Repeatable results"):
+#   - each decks/*.toml opens with a header comment, passes `hvi check`, and runs 10 steps on 2
+#     ranks with exit code 0, writing the docs/output.md files: output.xdmf, output_000000.h5
+#     (start), output_000001.h5 (end), history.csv (header + rows up to step 10), run.log (ending
+#     "done: 10 steps") and the end-of-run checkpoint_000000010.h5; output.xdmf takes the particle
+#     or node positions of both output files;
+#   - the same 10 steps run a second time on 2 ranks, and every dataset of the two final checkpoints
+#     (the whole state: particles, nodes, elements, clock, ledger) carries the same row checksum
+#     (docs/output.md "Checksums": a hash of every bit of every row), the root attributes the same
+#     values.
 #
-# Usage (tests/CMakeLists.txt): bash example_decks.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
 set -u
 HVI=${1:?usage: example_decks.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC}
 SRC=${2:?source dir}
 WORK=${3:?work dir}
 MPIEXEC=${4:?mpiexec}
-STEPS=5
+STEPS=10
 
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
+source "$SRC/tests/support/integration.sh"
+
+# fingerprint CHECKPOINT: one line per dataset (its checksum) and per root attribute (its value).
+fingerprint() {
+  /usr/bin/python3 - "$1" <<'PY'
+import sys, h5py
+with h5py.File(sys.argv[1], "r") as f:
+    for name, value in sorted(f.attrs.items()):
+        print("/", name, repr(value))
+    def visit(name, obj):
+        if isinstance(obj, h5py.Dataset):
+            print(name, obj.shape, obj.attrs["hvi_checksum"])
+    f.visititems(visit)
+PY
 }
 
 shopt -s nullglob
@@ -71,7 +85,17 @@ for deck in "${decks[@]}"; do
         fail "$name: output.xdmf does not reference $file"
     done
   fi
+
+  [[ -s $out/$checkpoint ]] || continue
+  timeout 600 "$MPIEXEC" --oversubscribe -n 2 "$HVI" run "$deck" --max-steps $STEPS --out "${out}_again" \
+    >"$name.again.log" 2>&1 || { fail "$name: the second run failed"; tail -3 "$name.again.log"; continue; }
+  fingerprint "$out/$checkpoint" >"$name.fingerprint" && fingerprint "${out}_again/$checkpoint" >"$name.again.fingerprint" ||
+    { fail "$name: cannot read the checkpoints"; continue; }
+  if cmp -s "$name.fingerprint" "$name.again.fingerprint"; then
+    echo "   repeated: $(wc -l <"$name.fingerprint") datasets and attributes the same bits"
+  else
+    fail "$name: the two runs differ: $(diff "$name.fingerprint" "$name.again.fingerprint" | head -4 | tr '\n' ' ')"
+  fi
 done
 
-echo "example_decks: ${#decks[@]} decks, $failures failures"
-((failures == 0))
+finish "example_decks: ${#decks[@]} decks work and repeat bit for bit"

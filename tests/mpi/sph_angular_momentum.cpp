@@ -13,6 +13,8 @@
 //     is not a pressure, so the drift is small but not round-off: 4.8e-6 of |L| measured; the bound
 //     is that times about six (a regression band, not a hand value).
 // ranks: 1 2
+// sanitized: no (39 s under the sanitizers against 11 s; the same SPH sums run sanitized in
+// sph_rank_equivalence and sph_elastic_wave)
 #include <gtest/gtest.h>
 
 #include <array>

@@ -5,6 +5,8 @@
 // contact force peaked above the force the plate's flow stress needs to stop the sphere's cross
 // section (sigma_y pi R^2 = 79 kN).
 // ranks: 1 2
+// sanitized: no (201 s under the sanitizers against 28 s; the particle-to-segment contact runs
+// sanitized in body_energies and hybrid_rank_restart)
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -14,6 +14,8 @@
 // spheres pass through each other untouched (the pairs leave the SPH sums and no contact replaces
 // them).
 // ranks: 1 2
+// sanitized: no (196 s under the sanitizers against 62 s; the SPH particle contact, also of
+// total-Lagrangian bodies, runs sanitized in sph_rank_equivalence)
 #include <gtest/gtest.h>
 
 #include <cmath>

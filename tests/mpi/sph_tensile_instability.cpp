@@ -5,6 +5,8 @@
 // symmetric form (3.3.13) breaks the bar so; total-Lagrangian SPH (3.3.26-30) keeps every
 // neighbour gap close to the 10 % mean stretch, and gives the same state on all ranks as on one.
 // ranks: 1 2
+// sanitized: no (68 s under the sanitizers against 16 s; the same formulations run sanitized in
+// sph_rank_equivalence)
 #include <gtest/gtest.h>
 
 #include <cmath>
