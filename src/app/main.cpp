@@ -17,6 +17,7 @@
 #include "hvi/analysis/fragments_command.hpp"
 #include "hvi/core/error.hpp"
 #include "hvi/core/log.hpp"
+#include "hvi/convert/convert_command.hpp"
 #include "hvi/driver/material_driver.hpp"
 #include "hvi/driver/run.hpp"
 #include "hvi/io/h5file.hpp"
@@ -34,6 +35,9 @@ constexpr const char* kUsage = R"(usage:
       (default 1000) at constant rate R (1/s), from the material's room temperature or T (K), and
       prints CSV: time,strain,von_mises,pressure,plastic_strain,temperature,damage (one row per
       step; strain is the logarithmic strain, or the shear strain gamma for --path shear)
+  hvi convert MODEL.k --out DECK.toml [--units m-s-kg|mm-ms-kg|mm-s-t|mm-ms-g|cm-us-g]
+      writes an LS-DYNA keyword deck as an hvi deck, each part's geometry in a file next to it
+      (docs/convert.md); --units: the keyword file's unit system (default m-s-kg)
   hvi --version | --help
 Run in parallel with: mpirun -n N hvi run DECK.toml
 Exit codes: 0 ok, 1 other failure, 2 bad input (deck, file, option), 3 numerical failure,
@@ -45,8 +49,10 @@ struct CommandLine {
   hvi::driver::RunOptions run;
   hvi::driver::MaterialCommand material;
   hvi::analysis::FragmentsOptions fragments;
+  hvi::convert::ConvertOptions convert;
   std::string material_option;    // the first option only `hvi material` takes, if any
   std::string fragments_option;   // the first option only `hvi fragments` takes, if any
+  bool units_given = false;       // --units, which only `hvi convert` takes
   std::vector<char*> petsc_args;  // everything starting with a single '-': passed to PETSc
 };
 
@@ -68,7 +74,7 @@ double parse_number(const std::string& option, const std::string& value) {
 
 bool is_hvi_option(const std::string& arg) {
   for (const char* option : {"--help", "--version", "--out", "--restart", "--max-steps", "--path", "--rate", "--to",
-                             "--temperature", "--steps"})
+                             "--temperature", "--steps", "--units"})
     if (arg == option) return true;
   return hvi::analysis::is_fragments_option(arg);
 }
@@ -91,6 +97,9 @@ CommandLine parse_command_line(int argc, char** argv) {
       cl.run.out_dir = value();
     } else if (arg == "--restart") {
       cl.run.restart = value();
+    } else if (arg == "--units") {
+      cl.convert.units = value();
+      cl.units_given = true;
     } else if (arg == "--max-steps") {
       cl.run.max_steps = parse_count(arg, value());
     } else if (arg == "--path" || arg == "--rate" || arg == "--to" || arg == "--temperature" || arg == "--steps") {
@@ -120,13 +129,25 @@ CommandLine parse_command_line(int argc, char** argv) {
   if (!cl.command.empty()) return cl;
   if (positional.empty()) throw hvi::InputError({"command line", 0, 0}, "", "no command given\n" + std::string(kUsage));
   cl.command = positional[0];
-  if (cl.command != "run" && cl.command != "check" && cl.command != "fragments" && cl.command != "material")
+  if (cl.command != "run" && cl.command != "check" && cl.command != "fragments" && cl.command != "material" &&
+      cl.command != "convert")
     throw hvi::InputError({"command line", 0, 0}, cl.command, "unknown command (see hvi --help)");
   if (positional.size() != 2)
     throw hvi::InputError({"command line", 0, 0}, cl.command, "expects exactly one input file");
   cl.run.deck = positional[1];
   cl.material.file = positional[1];
   cl.fragments.input = positional[1];
+  cl.convert.input = positional[1];
+  cl.convert.out = cl.run.out_dir.value_or("");
+  if (cl.command != "convert" && cl.units_given)
+    throw hvi::InputError({"command line", 0, 0}, "--units", "only applies to hvi convert");
+  if (cl.command == "convert" && (cl.run.restart || cl.run.max_steps || !cl.material_option.empty() ||
+                                  !cl.fragments_option.empty())) {
+    const std::string option = cl.run.restart     ? "--restart"
+                               : cl.run.max_steps ? "--max-steps"
+                                                  : (cl.material_option.empty() ? cl.fragments_option : cl.material_option);
+    throw hvi::InputError({"command line", 0, 0}, option, "does not apply to hvi convert");
+  }
   if (cl.command != "fragments" && !cl.fragments_option.empty())
     throw hvi::InputError({"command line", 0, 0}, cl.fragments_option, "only applies to hvi fragments");
   if (cl.command == "fragments" && (cl.run.out_dir || cl.run.restart || cl.run.max_steps || !cl.material_option.empty())) {
@@ -154,6 +175,7 @@ int execute(const CommandLine& cl, MPI_Comm comm) {
     return hvi::kExitOk;
   }
   if (cl.command == "fragments") return hvi::analysis::run_fragments_command(cl.fragments, comm);
+  if (cl.command == "convert") return hvi::convert::run_convert_command(cl.convert, comm);
   if (cl.command == "material")
     hvi::driver::run_material(cl.material, comm);
   else if (cl.command == "check")

@@ -49,8 +49,12 @@ Body parse_body(const TableReader& entry, const std::vector<std::string>& materi
     entry.fail("shape", std::string("shape kind \"") +
                             (body.shape.kind == ShapeKind::PlateWithHole ? "plate_with_hole" : "mesh_file") +
                             "\" is a hexahedral mesh: it needs method = \"fem\"");
+  if (body.method == Method::Fem && body.shape.kind == ShapeKind::ParticleFile)
+    entry.fail("shape", "shape kind \"particle_file\" holds SPH particles: it needs method = \"sph\"");
   if (body.shape.grading) check_box_grading(entry.table("shape"), body);
   body.distribution = entry.optional_choice("distribution", kDistributions).value_or(body.distribution);
+  if (entry.has("distribution") && body.shape.kind == ShapeKind::ParticleFile)
+    entry.fail("distribution", "the particle file places the particles: leave distribution out");
   if (body.distribution == Distribution::Cylindrical && body.shape.kind == ShapeKind::Box)
     entry.fail("distribution", "\"cylindrical\" (thesis 4.4.1) needs a cylinder, sphere or revolved shape; "
                                "use \"lattice\" for a box");

@@ -16,7 +16,7 @@ const std::vector<Option<ShapeKind>> kBodyShapes = {
     {"box", ShapeKind::Box},           {"cylinder", ShapeKind::Cylinder},
     {"sphere", ShapeKind::Sphere},     {"revolved", ShapeKind::Revolved},
     {"plate_with_hole", ShapeKind::PlateWithHole}, {"mesh_file", ShapeKind::MeshFile},
-    {"perforated_plate", ShapeKind::PerforatedPlate}};
+    {"perforated_plate", ShapeKind::PerforatedPlate}, {"particle_file", ShapeKind::ParticleFile}};
 const std::vector<Option<MeshFormat>> kMeshFormats = {{"gmsh", MeshFormat::Gmsh}, {"lsdyna", MeshFormat::LsDyna}};
 // A region ([[boundary]], [[initial]]) is one of the simple solids.
 const std::vector<Option<ShapeKind>> kRegionShapes = {
@@ -180,6 +180,16 @@ void parse_mesh_file(const TableReader& r, Shape& shape) {
                        "': give format = \"gmsh\" or \"lsdyna\"");
 }
 
+// An SPH body's particles from a CSV file (hvi convert's *ELEMENT_SPH): read when the particles are
+// made (geometry/particle_file.cpp).
+void parse_particle_file(const TableReader& r, Shape& shape) {
+  r.reject_unknown_keys({"kind", "file", "scale"});
+  const std::filesystem::path file = r.string("file");
+  shape.mesh_scale = r.optional_number("scale", Range::above(0)).value_or(1.0);
+  shape.particle_file =
+      file.is_absolute() ? file.string() : (std::filesystem::path(r.file()).parent_path() / file).string();
+}
+
 }  // namespace
 
 Shape parse_hybrid_plate(const TableReader& r) {
@@ -222,6 +232,9 @@ Shape parse_shape(const TableReader& r, ShapeUse use) {
     case ShapeKind::MeshFile:
       parse_mesh_file(r, shape);
       break;
+    case ShapeKind::ParticleFile:
+      parse_particle_file(r, shape);
+      break;
   }
   return shape;
 }
@@ -263,6 +276,8 @@ std::pair<double, std::string> smallest_dimension(const Shape& shape) {
     case ShapeKind::MeshFile:
       // The file sets the element sizes: any spacing goes.
       return {std::numeric_limits<double>::infinity(), "the mesh file"};
+    case ShapeKind::ParticleFile:
+      return {std::numeric_limits<double>::infinity(), "the particle file"};
   }
   return {0.0, ""};
 }

@@ -28,10 +28,11 @@ bool uniform_mesh(const deck::Shape& shape) {
   }
 }
 
-// Items of one body: volume / spacing^3 (an FE body with a non-uniform mesh: 0).
+// Items of one body: volume / spacing^3 (an FE body with a non-uniform mesh, a mesh or particle
+// file: 0).
 double body_items(const deck::Body& body) {
   if (body.method == deck::Method::Fem && !uniform_mesh(body.shape)) return 0.0;
-  if (body.shape.kind == deck::ShapeKind::MeshFile) return 0.0;
+  if (body.shape.kind == deck::ShapeKind::MeshFile || body.shape.kind == deck::ShapeKind::ParticleFile) return 0.0;
   return geometry::shape_volume(body.shape) / (body.spacing * body.spacing * body.spacing);
 }
 

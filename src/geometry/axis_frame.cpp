@@ -54,7 +54,8 @@ AxisFrame shape_frame(const deck::Shape& shape) {
     case deck::ShapeKind::PlateWithHole:
     case deck::ShapeKind::PerforatedPlate: return make_axis_frame(shape.center, shape.axis);  // axis: the normal
     case deck::ShapeKind::Box:
-    case deck::ShapeKind::MeshFile: break;
+    case deck::ShapeKind::MeshFile:
+    case deck::ShapeKind::ParticleFile: break;
   }
   return AxisFrame{};
 }

@@ -12,4 +12,7 @@ ParticleCloud lattice_particles(const deck::Body& body);
 // Slices of concentric rings (thesis Fig. 4.7); cylinder, tube, sphere and revolved shapes only.
 ParticleCloud cylindrical_particles(const deck::Body& body);
 
+// The particles a shape of kind particle_file names (particle_file.cpp).
+ParticleCloud read_particle_file(const deck::Body& body);
+
 }  // namespace hvi::geometry

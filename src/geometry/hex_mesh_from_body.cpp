@@ -25,6 +25,8 @@ HexMesh mesh_of_shape(const deck::Body& body) {
         for (double& c : x) c *= shape.mesh_scale;
       return mesh;
     }
+    case deck::ShapeKind::ParticleFile:  // parse_bodies.cpp refuses it for an FE body
+      throw InputError(body.where, "shape.kind", "\"particle_file\" holds SPH particles, not a mesh");
   }
   return {};
 }

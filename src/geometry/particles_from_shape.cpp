@@ -12,6 +12,7 @@ namespace hvi::geometry {
 ParticleCloud generate_particles(const deck::Body& body) {
   if (!(body.spacing > 0.0) || !std::isfinite(body.spacing))
     throw InputError(body.where, "body.spacing", "must be a positive number");
+  if (body.shape.kind == deck::ShapeKind::ParticleFile) return read_particle_file(body);
   if (!(shape_volume(body.shape) > 0.0))
     throw InputError(body.where, "body.shape", "encloses no volume, so it cannot hold particles");
   if (body.shape.grading)

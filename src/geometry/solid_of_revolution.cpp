@@ -41,7 +41,8 @@ SolidOfRevolution::SolidOfRevolution(const deck::Shape& shape)
     case deck::ShapeKind::Box:
     case deck::ShapeKind::PlateWithHole:
     case deck::ShapeKind::PerforatedPlate:
-    case deck::ShapeKind::MeshFile: break;  // not solids of revolution
+    case deck::ShapeKind::MeshFile:
+    case deck::ShapeKind::ParticleFile: break;  // not solids of revolution
   }
 }
 

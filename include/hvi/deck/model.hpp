@@ -203,7 +203,7 @@ struct Material {
 };
 
 // ---------------------------------------------------------------- geometry
-enum class ShapeKind { Box, Cylinder, Sphere, Revolved, PlateWithHole, PerforatedPlate, MeshFile };
+enum class ShapeKind { Box, Cylinder, Sphere, Revolved, PlateWithHole, PerforatedPlate, MeshFile, ParticleFile };
 enum class MeshFormat { Gmsh, LsDyna };  // mesh_file: Gmsh .msh 4.1 ASCII, LS-DYNA keyword
 // The bias of an FE body's box mesh (thesis 4.4.2), axis by axis: the element edge is the body's
 // spacing at center[c] and grows by about ratio[c] per element towards both ends of the box
@@ -241,6 +241,10 @@ struct Shape {
   std::string mesh_file;
   double mesh_scale = 1.0;               // mesh_file: the file's coordinates times this are metres
   MeshFormat mesh_format = MeshFormat::Gmsh;
+  // particle_file: an SPH body's particles from a CSV file "x,y,z,volume" (path resolved against the
+  // deck's folder), its lengths times mesh_scale are metres (hvi convert writes them for
+  // *ELEMENT_SPH).
+  std::string particle_file;
   SourceLocation where;
 };
 
