@@ -82,7 +82,9 @@ void mat_plastic_kinematic(const Keyword& k, const Units& u, Parts& m) {
     // sigma = (SIGY + E_p eps_p) (1 + (rate / SRC)^(1/SRP)), E_p = E ETAN / (E - ETAN).
     m.strength = {{"kind", quoted("cowper_symonds")}, {"A", toml_number(sigy)},
                   {"B", toml_number(e * etan / (e - etan))}, {"n", "1"},
-                  {"C", toml_number(g.number("SRC"))}, {"p", toml_number(g.number("SRP"))}};
+                  {"C", toml_number(g.number("SRC"))}, {"p", toml_number(g.number("SRP"))},
+                  // MAT_003 does not soften with temperature: T* = T / 1e30 keeps (1 - T*^m) at 1.
+                  {"m", "1"}, {"T_melt", "1e30"}};
   } else {
     m.strength = {{"kind", quoted("linear_hardening")}, {"yield_stress", toml_number(sigy)},
                   {"tangent_modulus", toml_number(etan)}};
