@@ -14,7 +14,7 @@ packages=(
   # test framework
   libgtest-dev libgmock-dev
   # used by the tests and scripts (reading HDF5 output, plots)
-  python3-h5py python3-numpy python3-matplotlib
+  python3-h5py python3-numpy python3-matplotlib python3-opencv
   # the parsers' fuzz targets (tests/fuzz: libFuzzer with clang)
   clang libclang-rt-14-dev
 )
