@@ -93,10 +93,11 @@ def bracket_minimum(error, begin=-180.0, end=180.0, step=0.4):
     return float(angles[best]), float(values[best])
 
 
-# The thesis sets the difference step of (5.5.11) to 0.05 without a unit. Read as radians (2.865
-# degrees) NR converges on every pair of the synthetic sequences; read as degrees it stalls or runs
-# off on the kinks of the piecewise-linear eps_m (mean errors of 1-2 degrees, single pairs 6-9
-# degrees off, docs/fxrip.md), so the step is 0.05 rad.
+# The thesis sets the difference step of (5.5.11) to 0.05 without a unit. We read radians (2.865
+# degrees): on five synthetic sequences (25 pairs) NR then misses the true angle by 0.21 degrees on
+# average (0.53 at most), against 0.26 (0.66) for 0.05 degrees, whose differences see the kinks of
+# the piecewise-linear eps_m; without the step halving below, 0.05 degrees stalls or runs off
+# (1-2 degrees on average, single pairs 6-9 degrees off).
 NR_DELTA = float(np.degrees(0.05))
 
 
@@ -106,10 +107,11 @@ def newton_raphson(error, start=0.0, delta=NR_DELTA, relaxation=0.5, iterations=
     and f' = eps_m'' by central differences of step delta degrees (5.5.11), relaxation c = 0.5, and
     c := -1/c where eps_m'' < 0 so that the step goes downhill instead of towards a maximum.
 
-    Two safeguards the thesis does not need to state: where eps_m'' vanishes (eps_m is piecewise
-    linear in phi, so it does between kinks) or is tiny, the step is capped at largest_step degrees
-    downhill; and the iteration stops when a step is below tolerance degrees. Returns the angle and
-    its eps_m."""
+    Safeguards the thesis does not state: the sign rule fixes the direction, but where eps_m'' is
+    nearly zero (eps_m is piecewise linear in phi, flat in curvature along its arms) the length is
+    arbitrary, so a step is at most largest_step degrees and is halved (up to eight times) while it
+    would raise eps_m. The iteration stops after a step below tolerance degrees. Returns the angle
+    and its eps_m."""
     x = float(start)
     for _ in range(iterations):
         minus, centre, plus = error(x - delta), error(x), error(x + delta)
@@ -118,6 +120,10 @@ def newton_raphson(error, start=0.0, delta=NR_DELTA, relaxation=0.5, iterations=
         c = relaxation if curvature > 0 else -1.0 / relaxation
         step = -c * slope / curvature if curvature != 0 else -np.sign(slope) * largest_step
         step = float(np.clip(step, -largest_step, largest_step))
+        for _ in range(8):
+            if error(x + step) <= centre:
+                break
+            step *= 0.5
         x += step
         if abs(step) < tolerance:
             break
