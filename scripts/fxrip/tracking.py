@@ -47,9 +47,9 @@ def prepare(frame, target_refs, shape, options):
 
 @dataclass
 class Shape:
-    """A fragment's outline in one frame, in pixels of the reference frame with y up (so that angles
-    are counter-clockwise as seen on the image), with its centre of area and star-convex outline."""
-    outline: np.ndarray
+    """A fragment in one frame, in pixels of the reference frame with y up (so that angles are
+    counter-clockwise as seen on the image): the centre of area of its outline, the star-convex
+    outline and the area."""
     centre: np.ndarray
     star: np.ndarray
     area: float
@@ -58,7 +58,7 @@ class Shape:
 def shape_of(outline_down):
     up = outline_down * [1.0, -1.0]
     centre = outline.area_centroid(up)
-    return Shape(up, centre, outline.star_convex(up, centre), abs(outline.signed_area(up)))
+    return Shape(centre, outline.star_convex(up, centre), abs(outline.signed_area(up)))
 
 
 def find_shapes(frames, picks, options):
