@@ -9,7 +9,8 @@
 # SEED (default: a new one each run) fixes libFuzzer's random sequence: CI uses one, so that what it
 # finds a local run with that seed finds too; runs without it explore further.
 #
-# TARGETS (default: deck material_file mesh_gmsh mesh_lsdyna points_csv) picks the targets. The
+# TARGETS (default: deck material_file mesh_gmsh mesh_lsdyna keyword_deck points_csv) picks the
+# targets (keyword_deck: hvi convert's reader and deck writer). The
 # HDF5 reader of hvi fragments, points_h5, is not among the defaults: it finds memory errors inside
 # Debian 12's libhdf5 1.10.8 within seconds (docs/reliability.md "Fuzzing"), which hvi cannot fix;
 # run it with TARGETS=points_h5.
@@ -23,7 +24,7 @@ out=${OUT:-$root/out/fuzz}
 mkdir -p "$out" && out=$(cd "$out" && pwd) || exit 1  # absolute: each target runs in its own folder
 cmake -S "$root/tests/fuzz" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null ||
   exit 1
-targets=(${TARGETS:-deck material_file mesh_gmsh mesh_lsdyna points_csv})
+targets=(${TARGETS:-deck material_file mesh_gmsh mesh_lsdyna keyword_deck points_csv})
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]/#/fuzz_}" >/dev/null ||
   { cmake --build "$build" --target "${targets[@]/#/fuzz_}" 2>&1 | tail -20; exit 1; }
 
@@ -40,6 +41,7 @@ corpus[deck]=$(seeds deck "$root"/decks/*.toml "$root"/tests/fuzz/seeds/*.toml)
 corpus[material_file]=$(seeds material_file "$root"/decks/materials/*.toml "$root"/tests/fuzz/seeds/*.toml)
 corpus[mesh_gmsh]=$(seeds mesh_gmsh "$root"/tests/data/meshes/*.msh)
 corpus[mesh_lsdyna]=$(seeds mesh_lsdyna "$root"/tests/data/meshes/*.k)
+corpus[keyword_deck]=$(seeds keyword_deck "$root"/tests/fuzz/seeds/keywords/*.k "$root"/tests/data/meshes/*.k)
 corpus[points_csv]=$(seeds points_csv "$root"/tests/fuzz/seeds/points/*.csv)
 corpus[points_h5]=$(seeds points_h5 "$root"/tests/fuzz/seeds/points/*.h5)
 

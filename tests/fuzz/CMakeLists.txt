@@ -18,7 +18,10 @@ file(GLOB DECK_SOURCES ${HVI_ROOT}/src/deck/*.cpp)
 set(PARSER_SOURCES ${DECK_SOURCES} ${HVI_ROOT}/src/core/error.cpp
     ${HVI_ROOT}/src/geometry/mesh_import_gmsh.cpp ${HVI_ROOT}/src/geometry/mesh_import_lsdyna.cpp
     ${HVI_ROOT}/src/geometry/mesh_import_text.cpp ${HVI_ROOT}/src/geometry/hex_mesh_quality.cpp
-    ${HVI_ROOT}/src/analysis/point_cloud_csv.cpp ${HVI_ROOT}/src/core/field_table.cpp)
+    ${HVI_ROOT}/src/analysis/point_cloud_csv.cpp ${HVI_ROOT}/src/core/field_table.cpp
+    ${HVI_ROOT}/src/convert/keyword_file.cpp ${HVI_ROOT}/src/convert/keyword_cards.cpp
+    ${HVI_ROOT}/src/convert/gather_keywords.cpp ${HVI_ROOT}/src/convert/material_toml.cpp
+    ${HVI_ROOT}/src/convert/write_deck.cpp)
 set(FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g -O1)
 
 add_library(hvi_parsers STATIC ${PARSER_SOURCES})
@@ -34,7 +37,7 @@ add_library(hvi_h5_reader STATIC ${HVI_ROOT}/src/analysis/point_cloud_h5.cpp ${H
 target_include_directories(hvi_h5_reader SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hvi_h5_reader PUBLIC hvi_parsers ${HDF5_C_LIBRARIES})
 
-foreach(target deck material_file mesh_gmsh mesh_lsdyna points_csv points_h5)
+foreach(target deck material_file mesh_gmsh mesh_lsdyna keyword_deck points_csv points_h5)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE hvi_parsers)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -149,6 +149,12 @@ K
 grep -q "warning: \*DATABASE_GLSTAT is not converted" convert_fe.log ||
   fail "no warning for the unknown keyword *DATABASE_GLSTAT: $(cat convert_fe.log)"
 grep -q "sphere_plate.k:40: warning" convert_fe.log || fail "the warning does not name the line: $(cat convert_fe.log)"
+# On 2 ranks (each reads, rank 0 writes) the same files.
+run2 convert sphere_plate.k --out converted_np2/sphere_plate.toml --units mm-ms-kg >convert_fe_np2.log 2>&1 ||
+  fail "hvi convert on 2 ranks failed: $(cat convert_fe_np2.log)"
+for file in sphere_plate.toml sphere_plate_sphere.k sphere_plate_plate.k; do
+  cmp -s "converted/$file" "converted_np2/$file" || fail "hvi convert on 2 ranks wrote another $file"
+done
 run2 run converted/sphere_plate.toml --out converted_fe >converted_fe.log 2>&1 ||
   fail "the converted FE deck failed: $(tail -5 converted_fe.log)"
 echo "== FE sphere on plate (TOML against converted keyword deck, 2 ranks)"
