@@ -26,6 +26,8 @@ if(NOT HDF5_IS_PARALLEL)
 endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
+# zlib: the deflate stream of the radiographs' PNG files (io/png.cpp).
+find_package(ZLIB REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 
@@ -61,7 +63,7 @@ target_compile_definitions(hvi_lib PUBLIC HVI_VERSION="${PROJECT_VERSION}"
                                          HVI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                          HVI_INSTALL_DECKS="${CMAKE_INSTALL_PREFIX}/share/hvi/decks")
 target_link_libraries(hvi_lib PUBLIC MPI::MPI_CXX PkgConfig::PETSC ${HDF5_C_LIBRARIES}
-                                     Eigen3::Eigen tomlplusplus::tomlplusplus ${METIS_LIBRARY})
+                                     Eigen3::Eigen tomlplusplus::tomlplusplus ${METIS_LIBRARY} ZLIB::ZLIB)
 
 add_executable(hvi src/app/main.cpp)
 target_link_libraries(hvi PRIVATE hvi_lib)

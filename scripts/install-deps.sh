@@ -11,6 +11,7 @@ packages=(
   build-essential cmake pkg-config git
   # libraries hvi links against (CMakeLists.txt)
   petsc-dev libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libmetis-dev libeigen3-dev libtomlplusplus-dev
+  zlib1g-dev
   # test framework
   libgtest-dev libgmock-dev
   # used by the tests and scripts (reading HDF5 output, plots)

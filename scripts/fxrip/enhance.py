@@ -19,12 +19,13 @@ def nlm_parameters(strength):
 
 
 def denoise(image8, method, strength):
-    """Non-local means or Gaussian noise reduction of an 8-bit image; strength 0 leaves it as is.
+    """Non-local means or Gaussian noise reduction of an 8-bit image; method "none" or strength 0
+    leaves it as is.
 
     Non-local means: strength is the noise level of nlm_parameters. Gaussian: strength is the kernel
     side in pixels (the thesis's "filter size", 0..40), the standard deviation OpenCV's rule for that
     side, so that every size has the same relative variance, as in the thesis's Fig. 5.7."""
-    if strength <= 0:
+    if strength <= 0 or method == "none":
         return image8
     if method == "nlm":
         patch, search, h = nlm_parameters(strength)

@@ -17,6 +17,7 @@
 #include "hvi/analysis/fragments_command.hpp"
 #include "hvi/core/error.hpp"
 #include "hvi/core/log.hpp"
+#include "hvi/analysis/radiograph.hpp"
 #include "hvi/convert/convert_command.hpp"
 #include "hvi/driver/material_driver.hpp"
 #include "hvi/driver/run.hpp"
@@ -38,6 +39,11 @@ constexpr const char* kUsage = R"(usage:
   hvi convert MODEL.k --out DECK.toml [--units m-s-kg|mm-ms-kg|mm-s-t|mm-ms-g|cm-us-g]
       writes an LS-DYNA keyword deck as an hvi deck, each part's geometry in a file next to it
       (docs/convert.md); --units: the keyword file's unit system (default m-s-kg)
+  hvi radiograph OUTPUT [--out DIR] [--beam x|y|z] [--size W,H] [--pixel M] [--center X,Y,Z]
+                 [--mu I=M2_PER_KG,...] [--noise SIGMA] [--seed N] [--source-distance L] [--anode-spacing D]
+                 [--detector-distance E]
+      renders flash X-ray images (16-bit PNG) of a run's field outputs and FXRIP's sequence.json
+      (docs/fxrip.md "hvi radiograph")
   hvi --version | --help
 Run in parallel with: mpirun -n N hvi run DECK.toml
 Exit codes: 0 ok, 1 other failure, 2 bad input (deck, file, option), 3 numerical failure,
@@ -50,6 +56,8 @@ struct CommandLine {
   hvi::driver::MaterialCommand material;
   hvi::analysis::FragmentsOptions fragments;
   hvi::convert::ConvertOptions convert;
+  hvi::analysis::RadiographOptions radiograph;
+  std::string radiograph_option;  // the first option only `hvi radiograph` takes, if any
   std::string material_option;    // the first option only `hvi material` takes, if any
   std::string fragments_option;   // the first option only `hvi fragments` takes, if any
   bool units_given = false;       // --units, which only `hvi convert` takes
@@ -76,7 +84,7 @@ bool is_hvi_option(const std::string& arg) {
   for (const char* option : {"--help", "--version", "--out", "--restart", "--max-steps", "--path", "--rate", "--to",
                              "--temperature", "--steps", "--units"})
     if (arg == option) return true;
-  return hvi::analysis::is_fragments_option(arg);
+  return hvi::analysis::is_fragments_option(arg) || hvi::analysis::is_radiograph_option(arg);
 }
 
 CommandLine parse_command_line(int argc, char** argv) {
@@ -109,6 +117,9 @@ CommandLine parse_command_line(int argc, char** argv) {
       if (arg == "--to") cl.material.to = parse_number(arg, value());
       if (arg == "--temperature") cl.material.temperature = parse_number(arg, value());
       if (arg == "--steps") cl.material.steps = parse_count(arg, value());
+    } else if (hvi::analysis::is_radiograph_option(arg)) {
+      if (cl.radiograph_option.empty()) cl.radiograph_option = arg;
+      hvi::analysis::set_radiograph_option(cl.radiograph, arg, value());
     } else if (hvi::analysis::is_fragments_option(arg)) {
       if (cl.fragments_option.empty()) cl.fragments_option = arg;
       hvi::analysis::set_fragments_option(cl.fragments, arg, value());
@@ -130,7 +141,7 @@ CommandLine parse_command_line(int argc, char** argv) {
   if (positional.empty()) throw hvi::InputError({"command line", 0, 0}, "", "no command given\n" + std::string(kUsage));
   cl.command = positional[0];
   if (cl.command != "run" && cl.command != "check" && cl.command != "fragments" && cl.command != "material" &&
-      cl.command != "convert")
+      cl.command != "convert" && cl.command != "radiograph")
     throw hvi::InputError({"command line", 0, 0}, cl.command, "unknown command (see hvi --help)");
   if (positional.size() != 2)
     throw hvi::InputError({"command line", 0, 0}, cl.command, "expects exactly one input file");
@@ -138,6 +149,18 @@ CommandLine parse_command_line(int argc, char** argv) {
   cl.material.file = positional[1];
   cl.fragments.input = positional[1];
   cl.convert.input = positional[1];
+  cl.radiograph.input = positional[1];
+  cl.radiograph.out = cl.run.out_dir.value_or("");
+  if (cl.command != "radiograph" && !cl.radiograph_option.empty())
+    throw hvi::InputError({"command line", 0, 0}, cl.radiograph_option, "only applies to hvi radiograph");
+  if (cl.command == "radiograph" && (cl.run.restart || cl.run.max_steps || !cl.material_option.empty() ||
+                                     !cl.fragments_option.empty() || cl.units_given)) {
+    const std::string option = cl.run.restart     ? "--restart"
+                               : cl.run.max_steps ? "--max-steps"
+                               : cl.units_given   ? "--units"
+                                                  : (cl.material_option.empty() ? cl.fragments_option : cl.material_option);
+    throw hvi::InputError({"command line", 0, 0}, option, "does not apply to hvi radiograph");
+  }
   cl.convert.out = cl.run.out_dir.value_or("");
   if (cl.command != "convert" && cl.units_given)
     throw hvi::InputError({"command line", 0, 0}, "--units", "only applies to hvi convert");
@@ -176,6 +199,7 @@ int execute(const CommandLine& cl, MPI_Comm comm) {
   }
   if (cl.command == "fragments") return hvi::analysis::run_fragments_command(cl.fragments, comm);
   if (cl.command == "convert") return hvi::convert::run_convert_command(cl.convert, comm);
+  if (cl.command == "radiograph") return hvi::analysis::run_radiograph_command(cl.radiograph, comm);
   if (cl.command == "material")
     hvi::driver::run_material(cl.material, comm);
   else if (cl.command == "check")
