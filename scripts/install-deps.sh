@@ -16,6 +16,8 @@ packages=(
   libgtest-dev libgmock-dev
   # used by the tests and scripts (reading HDF5 output, plots)
   python3-h5py python3-numpy python3-matplotlib python3-opencv
+  # FXRIP's window (scripts/fxrip/gui.py) and its test under a virtual X server
+  python3-tk xvfb
   # the parsers' fuzz targets (tests/fuzz: libFuzzer with clang)
   clang libclang-rt-14-dev
 )

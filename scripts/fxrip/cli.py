@@ -205,6 +205,33 @@ def run_alignment_error(args):
                   f"std up to {std[selection].max():.2f} px, max {largest[selection].max():.2f} px")
 
 
+def _add_gui(commands):
+    p = commands.add_parser("gui", help="the FXRIP window: sliders, picking, tracking (thesis Fig. 5.6)")
+    p.add_argument("--sequence", required=True, help="JSON sequence file, as for track")
+    p.add_argument("--pick", help="x,y of the fragment in the first image, as if clicked")
+    p.add_argument("--track", action="store_true", help="press Track at once (with --pick)")
+    p.add_argument("--screenshot", help="save the window as a PNG and close it (tests, under Xvfb)")
+
+
+def run_gui(args):
+    frames, scale = read_sequence(args.sequence)
+    pick = parse_point(args.pick, "--pick") if args.pick else None
+    if args.track and pick is None:
+        raise InputError("--track needs --pick (the fragment to track)")
+    try:
+        from fxrip import gui
+    except ImportError as error:
+        raise InputError(f"the window needs Tk: {error} (Debian: apt-get install python3-tk)") from None
+    try:
+        window = gui.run(frames, scale, tracking.Options(), pick, args.track, args.screenshot)
+    except gui.tk.TclError as error:
+        raise InputError(f"cannot open the window: {error} (no X display? run under xvfb-run)") from None
+    if args.track:
+        for row in window.rows:
+            print(f"{row['method']} {row['frame_a']}->{row['frame_b']}: v = ({row['vx']:.1f}, {row['vy']:.1f}) m/s, "
+                  f"rotation {row['rotation_deg']:.2f} deg")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="fxrip.py", description="Fragment velocities from flash X-ray images "
                                      "(thesis chapter 5.5). Exit code 2 on bad input.")
@@ -212,9 +239,11 @@ def main(argv=None):
     _add_track(commands)
     _add_align(commands)
     _add_alignment_error(commands)
+    _add_gui(commands)
     args = parser.parse_args(argv)
     try:
-        {"track": run_track, "align": run_align, "alignment-error": run_alignment_error}[args.command](args)
+        {"track": run_track, "align": run_align, "alignment-error": run_alignment_error,
+         "gui": run_gui}[args.command](args)
     except InputError as error:
         print(f"fxrip.py {args.command}: error: {error}", file=sys.stderr)
         return 2

@@ -14,6 +14,9 @@
 #      looks the same turned by half a turn, so the rotation is compared modulo 180 degrees.
 #      Measured: velocity within 0.48 %, rotation within 0.18 (PMA), 0.11 (NR), 0.12 (NR+) degrees.
 #   4. Bad input exits 2: no outputs, a bad --beam, --anode-spacing without --source-distance.
+#   5. FXRIP's window (scripts/fxrip/gui.py) under Xvfb, picked and tracked from the command line:
+#      its screenshot shows the frame's Canny outline and the pick, its table the batch's velocities
+#      (the window tracks the same images through the same code: the rows agree to the table's 0.1 m/s).
 # About 10 s.
 # Usage (tests/CMakeLists.txt): bash radiograph_fxrip.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
 set -u
@@ -112,6 +115,31 @@ for method, (dv, turn) in worst.items():
     print("   %-7s velocity within %.2f %%, rotation within %.2f deg" % (method, 100 * dv, turn))
 sys.exit(0 if ok and len(worst) == 3 else 1)
 PY
+
+# 5. The window (scripts/fxrip/gui.py) under Xvfb: the fragment picked and Track pressed from the
+# command line, a screenshot saved. It must show the frame with its Canny outline (red) and the
+# pick (green), and its table the same velocities as the batch tracking's.
+if command -v xvfb-run >/dev/null && "$PYTHON" -c 'import tkinter' 2>/dev/null; then
+  xvfb-run -a -s "-screen 0 1280x900x24" "$PYTHON" "$SRC/scripts/fxrip/fxrip.py" gui --sequence parallax/sequence.json \
+    --pick "$pick" --track --screenshot gui.png >gui.log 2>&1 || fail "fxrip gui failed: $(tail -3 gui.log)"
+  "$PYTHON" - gui.png gui.log track.csv <<'PY' || fail "the window's screenshot or table is wrong"
+import csv, re, sys, cv2, numpy as np
+shot = cv2.imread(sys.argv[1], cv2.IMREAD_COLOR)
+if shot is None:
+    sys.exit("no screenshot")
+b, g, r = (shot[:, :, c].astype(int) for c in range(3))
+red = int(np.sum((r > 200) & (g < 90) & (b < 90)))
+green = int(np.sum((g > 200) & (r < 150) & (b < 150)))
+rows = re.findall(r"^(\w+) (\d)->(\d): v = \(([-\d.]+), ([-\d.]+)\) m/s", open(sys.argv[2]).read(), re.M)
+batch = {(row["method"], row["frame_a"]): (float(row["vx"]), float(row["vy"])) for row in csv.DictReader(open(sys.argv[3]))}
+worst = max(abs(float(vx) - batch[(m, a)][0]) + abs(float(vy) - batch[(m, a)][1]) for m, a, _, vx, vy in rows)
+print("   window %dx%d px, %d outline (red) and %d pick (green) pixels, %d table rows, velocities within %.1f m/s of the batch's"
+      % (shot.shape[1], shot.shape[0], red, green, len(rows), worst))
+sys.exit(0 if red > 200 and green > 5 and len(rows) == 15 and worst < 0.2 else 1)
+PY
+else
+  echo "   (no xvfb-run or tkinter: the window is not tested; Debian: apt-get install xvfb python3-tk)"
+fi
 
 # 4. Bad input.
 expect_exit2() {
