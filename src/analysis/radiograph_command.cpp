@@ -57,30 +57,51 @@ std::vector<std::filesystem::path> frames_of(const std::string& input) {
   return files;
 }
 
-// Per frame, what rank 0 needs for the sequence file: time, the markers' pixels, and per body its
-// mass, centre (pixels) and principal-axis angle (radians, y up).
+// Per frame, what rank 0 needs for the sequence file: time, the markers' pixels, per body and for
+// the largest fragment (when the output labels fragments) its mass, centre (pixels) and
+// principal-axis angle (radians, y up).
 constexpr int kFrameHeader = 7;
-int frame_record(int bodies) { return kFrameHeader + 4 * bodies; }
+int frame_record(int bodies) { return kFrameHeader + 4 * (bodies + 1); }
+
+// Mass, centre and principal-axis angle of the points `group` puts in group g (-1: none).
+template <class Group>
+void describe_groups(const Scene& scene, const Camera& camera, int groups, Group group, double* out) {
+  std::vector<double> m(groups, 0.0), su(groups, 0.0), sv(groups, 0.0);
+  for (const MassPoint& p : scene.points) {
+    const int g = group(p);
+    if (g < 0) continue;
+    const auto [u, v] = camera.to_pixels(p.x);
+    m[g] += p.mass, su[g] += p.mass * u, sv[g] += p.mass * v;
+  }
+  std::vector<double> ixx(groups, 0.0), iyy(groups, 0.0), ixy(groups, 0.0);
+  for (const MassPoint& p : scene.points) {
+    const int g = group(p);
+    if (g < 0) continue;
+    const auto [u, v] = camera.to_pixels(p.x);
+    const double a = u - su[g] / m[g], b = -(v - sv[g] / m[g]);  // y up
+    ixx[g] += p.mass * a * a, iyy[g] += p.mass * b * b, ixy[g] += p.mass * a * b;
+  }
+  for (int g = 0; g < groups; ++g) {
+    double* record = out + 4 * g;
+    record[0] = m[g];
+    if (!(m[g] > 0)) continue;
+    record[1] = su[g] / m[g], record[2] = sv[g] / m[g];
+    record[3] = 0.5 * std::atan2(2.0 * ixy[g], ixx[g] - iyy[g]);  // the axis of the largest spread
+  }
+}
 
 void describe_bodies(const Scene& scene, const Camera& camera, int bodies, double* out) {
-  std::vector<double> m(bodies, 0.0), su(bodies, 0.0), sv(bodies, 0.0);
-  for (const MassPoint& p : scene.points) {
-    const auto [u, v] = camera.to_pixels(p.x);
-    m[p.body] += p.mass, su[p.body] += p.mass * u, sv[p.body] += p.mass * v;
-  }
-  std::vector<double> ixx(bodies, 0.0), iyy(bodies, 0.0), ixy(bodies, 0.0);
-  for (const MassPoint& p : scene.points) {
-    const auto [u, v] = camera.to_pixels(p.x);
-    const double a = u - su[p.body] / m[p.body], b = -(v - sv[p.body] / m[p.body]);  // y up
-    ixx[p.body] += p.mass * a * a, iyy[p.body] += p.mass * b * b, ixy[p.body] += p.mass * a * b;
-  }
-  for (int b = 0; b < bodies; ++b) {
-    double* record = out + 4 * b;
-    record[0] = m[b];
-    if (!(m[b] > 0)) continue;
-    record[1] = su[b] / m[b], record[2] = sv[b] / m[b];
-    record[3] = 0.5 * std::atan2(2.0 * ixy[b], ixx[b] - iyy[b]);  // the axis of the largest spread
-  }
+  describe_groups(scene, camera, bodies, [](const MassPoint& p) { return p.body; }, out);
+  // The largest fragment: the label with the most mass (the lowest label of equal ones).
+  std::map<long long, double> mass;
+  for (const MassPoint& p : scene.points)
+    if (p.fragment >= 0) mass[p.fragment] += p.mass;
+  if (mass.empty()) return;
+  long long largest = mass.begin()->first;
+  for (const auto& [label, m] : mass)
+    if (m > mass[largest]) largest = label;
+  describe_groups(scene, camera, 1, [largest](const MassPoint& p) { return p.fragment == largest ? 0 : -1; },
+                  out + 4 * bodies);
 }
 
 std::string number(double v) {
@@ -245,21 +266,24 @@ int run_radiograph_command(const RadiographOptions& options, MPI_Comm comm) {
            << number(r[3]) << ", " << number(r[4]) << "], [" << number(r[5]) << ", " << number(r[6]) << "]]}";
     }
     json << "],\n \"truth\": {\"frames\": [";
-    std::vector<double> previous(bodies, 0.0);
+    std::vector<double> previous(bodies + 1, 0.0);
+    // A principal axis is known up to half a turn: take the one nearest the last frame's.
+    auto entry = [&](const double* group, int g, int f) {
+      double angle = group[3];
+      if (f > 0) angle += std::numbers::pi * std::round((previous[g] - angle) / std::numbers::pi);
+      previous[g] = angle;
+      return "\"mass\": " + number(group[0]) + ", \"centre_px\": [" + number(group[1]) + ", " + number(group[2]) +
+             "], \"angle_deg\": " + number(angle * 180.0 / std::numbers::pi);
+    };
     for (int f = 0; f < frames; ++f) {
       const double* r = &records[static_cast<std::size_t>(f) * record];
       json << (f ? ",\n  " : "\n  ") << "{\"time\": " << number(r[0]) << ", \"bodies\": [";
-      for (int b = 0; b < bodies; ++b) {
-        const double* body = r + kFrameHeader + 4 * b;
-        // A principal axis is known up to half a turn: take the one nearest the last frame's.
-        double angle = body[3];
-        if (f > 0) angle += std::numbers::pi * std::round((previous[b] - angle) / std::numbers::pi);
-        previous[b] = angle;
-        json << (b ? ", " : "") << "{\"body\": " << b << ", \"mass\": " << number(body[0]) << ", \"centre_px\": ["
-             << number(body[1]) << ", " << number(body[2]) << "], \"angle_deg\": " << number(angle * 180.0 / std::numbers::pi)
-             << "}";
-      }
-      json << "]}";
+      for (int b = 0; b < bodies; ++b)
+        json << (b ? ", " : "") << "{\"body\": " << b << ", " << entry(r + kFrameHeader + 4 * b, b, f) << "}";
+      json << "]";
+      const double* fragment = r + kFrameHeader + 4 * bodies;
+      if (fragment[0] > 0) json << ", \"largest_fragment\": {" << entry(fragment, bodies, f) << "}";
+      json << "}";
     }
     json << "]}}\n";
     std::ofstream file(out / "sequence.json");

@@ -21,8 +21,11 @@ Scene read_scene(const std::string& path) {
     const auto rho = file.read_rows<double>("/particles/density", 0, n);
     const auto material = file.read_rows<std::int32_t>("/particles/material", 0, n);
     const auto body = file.read_rows<std::int32_t>("/particles/body", 0, n);
+    std::vector<std::int64_t> fragment;
+    if (file.exists("/particles/fragment")) fragment = file.read_rows<std::int64_t>("/particles/fragment", 0, n);
     for (std::int64_t i = 0; i < n; ++i)
-      scene.points.push_back({{x[3 * i], x[3 * i + 1], x[3 * i + 2]}, m[i], std::cbrt(m[i] / rho[i]), material[i], body[i]});
+      scene.points.push_back({{x[3 * i], x[3 * i + 1], x[3 * i + 2]}, m[i], std::cbrt(m[i] / rho[i]), material[i], body[i],
+                              fragment.empty() ? -1 : static_cast<long long>(fragment[i])});
   }
   if (file.exists("/mesh/connectivity")) {
     const std::int64_t nodes = file.rows("/mesh/node_position"), elements = file.rows("/mesh/connectivity");
@@ -48,7 +51,7 @@ Scene read_scene(const std::string& path) {
           const std::int64_t node = corners[8 * e + c];
           for (int d = 0; d < 3; ++d) p[d] += w * x[3 * node + d];
         }
-        scene.points.push_back({p, mass, size, material[e], body[e]});
+        scene.points.push_back({p, mass, size, material[e], body[e], -1});
       }
     }
   }

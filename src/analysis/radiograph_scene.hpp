@@ -2,7 +2,8 @@
 // What a radiograph sees of one field output (radiograph.hpp): mass points with a size, a material
 // and a body. A particle is one point (its size the cube root of m / rho); an active element is
 // eight, at the centres of its octants (the trilinear map at xi, eta, zeta = +-1/2), each with an
-// eighth of its mass. Eroded elements are gone; failed particles stay (dust still absorbs).
+// eighth of its mass. Eroded elements are gone; failed particles stay (dust still absorbs). A
+// particle keeps its fragment label when the output has one (the run's [fragments], output.md).
 #include <array>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@ struct MassPoint {
   std::array<double, 3> x;
   double mass = 0.0, size = 0.0;
   int material = 0, body = 0;
+  long long fragment = -1;  // /particles/fragment when the run detected fragments, else -1
 };
 
 struct Scene {

@@ -17,6 +17,8 @@
 #   5. FXRIP's window (scripts/fxrip/gui.py) under Xvfb, picked and tracked from the command line:
 #      its screenshot shows the frame's Canny outline and the pick, its table the batch's velocities
 #      (the window tracks the same images through the same code: the rows agree to the table's 0.1 m/s).
+#   6. With the run's [fragments] on, the truth also gives the largest fragment: for an intact SPH
+#      rod, the whole body.
 # About 10 s.
 # Usage (tests/CMakeLists.txt): bash radiograph_fxrip.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
 set -u
@@ -140,6 +142,23 @@ PY
 else
   echo "   (no xvfb-run or tkinter: the window is not tested; Debian: apt-get install xvfb python3-tk)"
 fi
+
+# 6. With the run's fragment detection on, the truth gives the largest fragment too: an intact SPH rod
+# is one fragment, the whole body.
+sed -e 's/^method = "fem"$//' -e 's/^end_time = 100e-6$/end_time = 10e-6/' -e 's/^interval = 20e-6$/interval = 10e-6/' rod.toml >rod_sph.toml
+printf '[fragments]\n' >>rod_sph.toml
+"$MPIEXEC" --oversubscribe -n 2 "$HVI" run rod_sph.toml --out run_sph >run_sph.log 2>&1 || fail "the SPH rod failed: $(tail -3 run_sph.log)"
+"$HVI" radiograph run_sph --out rg_sph >rg_sph.log 2>&1 || fail "hvi radiograph of the SPH rod failed: $(cat rg_sph.log)"
+"$PYTHON" - rg_sph/sequence.json <<'PY' || fail "the largest fragment is not the intact rod"
+import json, sys
+frames = json.load(open(sys.argv[1]))["truth"]["frames"]
+ok = len(frames) == 2
+for f in frames:
+    body, fragment = f["bodies"][0], f.get("largest_fragment")
+    ok = ok and fragment is not None and fragment["mass"] == body["mass"] and fragment["centre_px"] == body["centre_px"]
+print("   largest fragment of the SPH rod: %s" % ("the whole body in both frames" if ok else frames))
+sys.exit(0 if ok else 1)
+PY
 
 # 4. Bad input.
 expect_exit2() {

@@ -14,7 +14,8 @@
 // object, as the thesis places them) too.
 // DIR/sequence.json is FXRIP's sequence file (times, pixel scale, the markers' pixels) with, under
 // "truth", each body's projected centre of mass and the angle of the principal axis of its
-// projected mass (degrees, counter-clockwise on the image, unwrapped over the frames).
+// projected mass (degrees, counter-clockwise on the image, unwrapped over the frames), and the
+// same for the largest fragment when the outputs label fragments (the run's [fragments]).
 // Frames are shared among the ranks; the images are the same on any rank count.
 #include <mpi.h>
 
