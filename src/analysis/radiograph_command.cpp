@@ -19,7 +19,7 @@ namespace hvi::analysis {
 
 namespace {
 
-InputError option_error(std::string_view option, const std::string& message) {
+InputError radiograph_option_error(std::string_view option, const std::string& message) {
   return InputError({"command line", 0, 0}, std::string(option), message);
 }
 
@@ -27,7 +27,7 @@ double parse_double(std::string_view option, const std::string& text) {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !std::isfinite(value))
-    throw option_error(option, "expected a number, got '" + text + "'");
+    throw radiograph_option_error(option, "expected a number, got '" + text + "'");
   return value;
 }
 
@@ -104,7 +104,7 @@ void describe_bodies(const Scene& scene, const Camera& camera, int bodies, doubl
                   out + 4 * bodies);
 }
 
-std::string number(double v) {
+std::string json_number(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.10g", v);
   return text;
@@ -119,47 +119,47 @@ bool is_radiograph_option(std::string_view o) {
 
 void set_radiograph_option(RadiographOptions& options, std::string_view option, const std::string& value) {
   if (option == "--beam") {
-    if (value != "x" && value != "y" && value != "z") throw option_error(option, "expected x, y or z, got '" + value + "'");
+    if (value != "x" && value != "y" && value != "z") throw radiograph_option_error(option, "expected x, y or z, got '" + value + "'");
     options.beam = value[0] - 'x';
   } else if (option == "--size") {
     const auto parts = split(value, ',');
-    if (parts.size() != 2) throw option_error(option, "expected W,H in pixels, got '" + value + "'");
+    if (parts.size() != 2) throw radiograph_option_error(option, "expected W,H in pixels, got '" + value + "'");
     const double w = parse_double(option, parts[0]), h = parse_double(option, parts[1]);
     if (w != std::floor(w) || h != std::floor(h) || w < 16 || h < 16 || w > 16384 || h > 16384)
-      throw option_error(option, "W and H must be whole numbers of pixels in 16-16384, got '" + value + "'");
+      throw radiograph_option_error(option, "W and H must be whole numbers of pixels in 16-16384, got '" + value + "'");
     options.width = static_cast<int>(w), options.height = static_cast<int>(h);
   } else if (option == "--pixel") {
     options.pixel = parse_double(option, value);
-    if (!(*options.pixel > 0)) throw option_error(option, "must be positive (metres per pixel)");
+    if (!(*options.pixel > 0)) throw radiograph_option_error(option, "must be positive (metres per pixel)");
   } else if (option == "--center") {
     const auto parts = split(value, ',');
-    if (parts.size() != 3) throw option_error(option, "expected X,Y,Z in metres, got '" + value + "'");
+    if (parts.size() != 3) throw radiograph_option_error(option, "expected X,Y,Z in metres, got '" + value + "'");
     options.center = std::array<double, 3>{parse_double(option, parts[0]), parse_double(option, parts[1]),
                                            parse_double(option, parts[2])};
   } else if (option == "--mu") {
     for (const std::string& item : split(value, ',')) {
       const auto pair = split(item, '=');
-      if (pair.size() != 2) throw option_error(option, "expected MATERIAL_INDEX=M2_PER_KG,..., got '" + item + "'");
+      if (pair.size() != 2) throw radiograph_option_error(option, "expected MATERIAL_INDEX=M2_PER_KG,..., got '" + item + "'");
       const double index = parse_double(option, pair[0]), mu = parse_double(option, pair[1]);
-      if (index < 0 || index != std::floor(index)) throw option_error(option, "a material index is a whole number >= 0, got '" + pair[0] + "'");
-      if (mu < 0) throw option_error(option, "an attenuation coefficient must not be negative, got '" + pair[1] + "'");
+      if (index < 0 || index != std::floor(index)) throw radiograph_option_error(option, "a material index is a whole number >= 0, got '" + pair[0] + "'");
+      if (mu < 0) throw radiograph_option_error(option, "an attenuation coefficient must not be negative, got '" + pair[1] + "'");
       options.mu[static_cast<int>(index)] = mu;
     }
   } else if (option == "--noise") {
     options.noise = parse_double(option, value);
-    if (options.noise < 0) throw option_error(option, "must not be negative");
+    if (options.noise < 0) throw radiograph_option_error(option, "must not be negative");
   } else if (option == "--seed") {
     const double seed = parse_double(option, value);
-    if (seed < 0 || seed != std::floor(seed)) throw option_error(option, "expected a whole number >= 0, got '" + value + "'");
+    if (seed < 0 || seed != std::floor(seed)) throw radiograph_option_error(option, "expected a whole number >= 0, got '" + value + "'");
     options.seed = static_cast<unsigned long long>(seed);
   } else if (option == "--source-distance") {
     options.source_distance = parse_double(option, value);
-    if (options.source_distance < 0) throw option_error(option, "must not be negative (0: a parallel beam)");
+    if (options.source_distance < 0) throw radiograph_option_error(option, "must not be negative (0: a parallel beam)");
   } else if (option == "--anode-spacing") {
     options.anode_spacing = parse_double(option, value);
   } else if (option == "--detector-distance") {
     options.detector_distance = parse_double(option, value);
-    if (options.detector_distance < 0) throw option_error(option, "must not be negative");
+    if (options.detector_distance < 0) throw radiograph_option_error(option, "must not be negative");
   }
 }
 
@@ -168,9 +168,9 @@ int run_radiograph_command(const RadiographOptions& options, MPI_Comm comm) {
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   if (options.anode_spacing != 0 && options.source_distance <= 0)
-    throw option_error("--anode-spacing", "needs --source-distance (the anodes are point sources)");
+    throw radiograph_option_error("--anode-spacing", "needs --source-distance (the anodes are point sources)");
   if (options.detector_distance != 0 && options.source_distance <= 0)
-    throw option_error("--detector-distance", "needs --source-distance (a parallel beam has no magnification)");
+    throw radiograph_option_error("--detector-distance", "needs --source-distance (a parallel beam has no magnification)");
   const std::vector<std::filesystem::path> files = frames_of(options.input);
   const int frames = static_cast<int>(files.size());
   // Frame f on rank f mod size; every rank reads its own (InputError is agreed below).
@@ -257,13 +257,13 @@ int run_radiograph_command(const RadiographOptions& options, MPI_Comm comm) {
   std::string json_failure;
   if (rank == 0) {
     std::ostringstream json;
-    json << "{\"source\": \"hvi radiograph " << options.input << "\",\n \"pixel_scale\": " << number(camera.pixel)
+    json << "{\"source\": \"hvi radiograph " << options.input << "\",\n \"pixel_scale\": " << json_number(camera.pixel)
          << ",\n \"beam\": \"" << static_cast<char>('x' + options.beam) << "\",\n \"frames\": [";
     for (int f = 0; f < frames; ++f) {
       const double* r = &records[static_cast<std::size_t>(f) * record];
       json << (f ? ",\n  " : "\n  ") << "{\"image\": \"radiograph_" << files[f].stem().string().substr(7)
-           << ".png\", \"time\": " << number(r[0]) << ", \"refs\": [[" << number(r[1]) << ", " << number(r[2]) << "], ["
-           << number(r[3]) << ", " << number(r[4]) << "], [" << number(r[5]) << ", " << number(r[6]) << "]]}";
+           << ".png\", \"time\": " << json_number(r[0]) << ", \"refs\": [[" << json_number(r[1]) << ", " << json_number(r[2]) << "], ["
+           << json_number(r[3]) << ", " << json_number(r[4]) << "], [" << json_number(r[5]) << ", " << json_number(r[6]) << "]]}";
     }
     json << "],\n \"truth\": {\"frames\": [";
     std::vector<double> previous(bodies + 1, 0.0);
@@ -272,12 +272,12 @@ int run_radiograph_command(const RadiographOptions& options, MPI_Comm comm) {
       double angle = group[3];
       if (f > 0) angle += std::numbers::pi * std::round((previous[g] - angle) / std::numbers::pi);
       previous[g] = angle;
-      return "\"mass\": " + number(group[0]) + ", \"centre_px\": [" + number(group[1]) + ", " + number(group[2]) +
-             "], \"angle_deg\": " + number(angle * 180.0 / std::numbers::pi);
+      return "\"mass\": " + json_number(group[0]) + ", \"centre_px\": [" + json_number(group[1]) + ", " + json_number(group[2]) +
+             "], \"angle_deg\": " + json_number(angle * 180.0 / std::numbers::pi);
     };
     for (int f = 0; f < frames; ++f) {
       const double* r = &records[static_cast<std::size_t>(f) * record];
-      json << (f ? ",\n  " : "\n  ") << "{\"time\": " << number(r[0]) << ", \"bodies\": [";
+      json << (f ? ",\n  " : "\n  ") << "{\"time\": " << json_number(r[0]) << ", \"bodies\": [";
       for (int b = 0; b < bodies; ++b)
         json << (b ? ", " : "") << "{\"body\": " << b << ", " << entry(r + kFrameHeader + 4 * b, b, f) << "}";
       json << "]";
@@ -293,7 +293,7 @@ int run_radiograph_command(const RadiographOptions& options, MPI_Comm comm) {
   }
   agree_on_root_write_failure(json_failure, comm);
   log_info("radiographs: " + std::to_string(frames) + " frame(s) of " + std::to_string(camera.width) + " x " +
-           std::to_string(camera.height) + " px at " + number(camera.pixel) + " m per pixel in " + out.string() +
+           std::to_string(camera.height) + " px at " + json_number(camera.pixel) + " m per pixel in " + out.string() +
            " (sequence.json for scripts/fxrip)");
   return kExitOk;
 }

@@ -16,6 +16,15 @@ std::string toml_number(double value) {
   return text;  // "7800" and "2.1e+11" are both TOML numbers hvi reads as doubles
 }
 
+std::string toml_string(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) out += c;
+  }
+  return out + "\"";
+}
+
 namespace {
 
 using Table = std::vector<std::pair<std::string, std::string>>;  // key, TOML value
@@ -25,8 +34,6 @@ std::string inline_table(const Table& t) {
   for (std::size_t i = 0; i < t.size(); ++i) out += (i ? ", " : "") + t[i].first + " = " + t[i].second;
   return out + " }";
 }
-
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
 void require_default(const CardFields& f, const std::string& field, double fallback, const std::string& why) {
   if (f.given(field) && f.number(field) != fallback) f.fail(field, "is not supported: " + why);
@@ -58,7 +65,7 @@ void mat_elastic(const Keyword& k, const Units& u, Parts& m) {
   require_default(f, "DA", 0, "axial damping (hvi has none)");
   require_default(f, "DB", 0, "bending damping (hvi has none)");
   require_default(f, "K", 0, "the fluid option (hvi's fluids have [strength] kind = \"none\")");
-  m.strength = {{"kind", quoted("elastic")}};
+  m.strength = {{"kind", toml_string("elastic")}};
 }
 
 // *MAT_PLASTIC_KINEMATIC (003): MID RO E PR SIGY ETAN BETA / SRC SRP FS VP. Isotropic hardening
@@ -80,13 +87,13 @@ void mat_plastic_kinematic(const Keyword& k, const Units& u, Parts& m) {
     if (!(g.number("SRC") > 0)) g.fail("SRC", "must be positive with SRP");
     if (!(g.number("SRP") > 0)) g.fail("SRP", "must be positive with SRC");
     // sigma = (SIGY + E_p eps_p) (1 + (rate / SRC)^(1/SRP)), E_p = E ETAN / (E - ETAN).
-    m.strength = {{"kind", quoted("cowper_symonds")}, {"A", toml_number(sigy)},
+    m.strength = {{"kind", toml_string("cowper_symonds")}, {"A", toml_number(sigy)},
                   {"B", toml_number(e * etan / (e - etan))}, {"n", "1"},
                   {"C", toml_number(g.number("SRC"))}, {"p", toml_number(g.number("SRP"))},
                   // MAT_003 does not soften with temperature: T* = T / 1e30 keeps (1 - T*^m) at 1.
                   {"m", "1"}, {"T_melt", "1e30"}};
   } else {
-    m.strength = {{"kind", quoted("linear_hardening")}, {"yield_stress", toml_number(sigy)},
+    m.strength = {{"kind", toml_string("linear_hardening")}, {"yield_stress", toml_number(sigy)},
                   {"tangent_modulus", toml_number(etan)}};
   }
 }
@@ -114,7 +121,7 @@ void mat_johnson_cook(const Keyword& k, const Units& u, Parts& m) {
   require_default(f, "RATEOP", 0, "rate forms other than the log form");
   if (!(g.number("TM") > g.number("TR"))) g.fail("TM", "the melting temperature must lie above TR");
   if (!(g.number("EPSO", 1.0) > 0)) g.fail("EPSO", "the reference strain rate must be positive");
-  m.strength = {{"kind", quoted("johnson_cook")}, {"A", toml_number(g.number("A"))},
+  m.strength = {{"kind", toml_string("johnson_cook")}, {"A", toml_number(g.number("A"))},
                 {"B", toml_number(g.number("B"))}, {"n", toml_number(g.number("N"))},
                 {"C", toml_number(g.number("C"))}, {"m", toml_number(g.number("M", 1.0))},
                 {"T_melt", toml_number(g.number("TM"))}, {"T_room", toml_number(g.number("TR"))},
@@ -129,7 +136,7 @@ void mat_johnson_cook(const Keyword& k, const Units& u, Parts& m) {
   const bool damage = h.number("D1") != 0 || h.number("D2") != 0 || h.number("D3") != 0 || h.number("D4") != 0 ||
                       i.number("D5") != 0;
   if (damage) {
-    m.damage = {{"kind", quoted("johnson_cook")}, {"D1", toml_number(h.number("D1"))},
+    m.damage = {{"kind", toml_string("johnson_cook")}, {"D1", toml_number(h.number("D1"))},
                 {"D2", toml_number(h.number("D2"))}, {"D3", toml_number(h.number("D3"))},
                 {"D4", toml_number(h.number("D4"))}, {"D5", toml_number(i.number("D5"))}};
     if (i.number("EFMIN") > 0) m.damage.push_back({"minimum_failure_strain", toml_number(i.number("EFMIN"))});
@@ -149,8 +156,8 @@ void mat_high_explosive_burn(const Keyword& k, const Units& u, Parts& m) {
   require_default(f, "SIGY", 0, "the explosive's strength (hvi's explosives have [strength] kind = \"none\")");
   static const char* burns[] = {"both", "compression", "programmed"};
   m.explosive = {{"detonation_velocity", toml_number(f.number("D"))}, {"cj_pressure", toml_number(f.number("PCJ"))},
-                 {"burn", quoted(burns[beta])}};
-  m.strength = {{"kind", quoted("none")}};
+                 {"burn", toml_string(burns[beta])}};
+  m.strength = {{"kind", toml_string("none")}};
 }
 
 // *EOS_GRUNEISEN: EOSID C S1 S2 S3 GAMAO A E0 / V0 (thesis 2.4.12).
@@ -161,7 +168,7 @@ void eos_gruneisen(const Keyword& k, const Units& u, Parts& m) {
   require_default(f, "E0", 0, "an initial internal energy (use [[initial]] internal_energy in the deck)");
   if (g.given("V0") && g.number("V0") != 0 && g.number("V0") != 1)
     g.fail("V0", "is not supported: the initial relative volume must be 1");
-  m.eos = {{"kind", quoted("mie_gruneisen")}, {"c0", toml_number(f.number("C"))}, {"s1", toml_number(f.number("S1"))},
+  m.eos = {{"kind", toml_string("mie_gruneisen")}, {"c0", toml_number(f.number("C"))}, {"s1", toml_number(f.number("S1"))},
            {"s2", toml_number(f.number("S2"))}, {"s3", toml_number(f.number("S3"))},
            {"gamma0", toml_number(f.number("GAMAO"))}, {"a", toml_number(f.number("A"))}};
 }
@@ -171,7 +178,7 @@ void eos_jwl(const Keyword& k, const Units& u, Parts& m) {
   const CardFields f(k, 0, {{"EOSID"}, {"A", Dim::Stress}, {"B", Dim::Stress}, {"R1"}, {"R2"}, {"OMEG"},
                             {"E0", Dim::Stress}, {"VO"}}, u);
   if (f.given("VO") && f.number("VO") != 1) f.fail("VO", "is not supported: the initial relative volume must be 1");
-  m.eos = {{"kind", quoted("jwl")}, {"A", toml_number(f.number("A"))}, {"B", toml_number(f.number("B"))},
+  m.eos = {{"kind", toml_string("jwl")}, {"A", toml_number(f.number("A"))}, {"B", toml_number(f.number("B"))},
            {"R1", toml_number(f.number("R1"))}, {"R2", toml_number(f.number("R2"))},
            {"omega", toml_number(f.number("OMEG"))}, {"E0", toml_number(f.number("E0"))}};
 }
@@ -190,9 +197,9 @@ void eos_linear_polynomial(const Keyword& k, const Units& u, Parts& m) {
   const double c1 = f.number("C1"), c4 = f.number("C4"), c5 = f.number("C5");
   if (c1 != 0 && c4 == 0 && c5 == 0) {
     if (!(c1 > 0)) f.fail("C1", "the bulk modulus must be positive");
-    m.eos = {{"kind", quoted("linear")}, {"bulk_modulus", toml_number(c1)}};
+    m.eos = {{"kind", toml_string("linear")}, {"bulk_modulus", toml_number(c1)}};
   } else if (c1 == 0 && c4 > 0 && c4 == c5) {
-    m.eos = {{"kind", quoted("ideal_gas")}, {"gamma", toml_number(c4 + 1)}};
+    m.eos = {{"kind", toml_string("ideal_gas")}, {"gamma", toml_number(c4 + 1)}};
   } else {
     f.fail("C1", "is not supported with these C4, C5: hvi takes a linear solid (C1 only) or an ideal gas (C4 = C5)");
   }
@@ -231,14 +238,14 @@ MaterialEntry material_entry(const std::string& name, const Keyword& material, c
   } else if (needs_eos) {
     throw InputError(material.where, n, "needs an equation of state: give its part an EOSID");
   } else {
-    m.eos = {{"kind", quoted("linear")}};  // K = E / (3 (1 - 2 nu)), as LS-DYNA's solids without an EOS
+    m.eos = {{"kind", toml_string("linear")}};  // K = E / (3 (1 - 2 nu)), as LS-DYNA's solids without an EOS
   }
   MaterialEntry out;
   out.density = m.density;
   out.explosive = !m.explosive.empty();
   std::ostringstream toml;
   toml << "[[material]]\n# " << n << " " << material.where.file << ":" << material.where.line << "\n"
-       << "name = " << quoted(name) << "\ndensity = " << toml_number(m.density) << "\n";
+       << "name = " << toml_string(name) << "\ndensity = " << toml_number(m.density) << "\n";
   if (!m.elastic.empty()) toml << "elastic = " << inline_table(m.elastic) << "\n";
   toml << "eos = " << inline_table(m.eos) << "\n";
   toml << "strength = " << inline_table(m.strength) << "\n";

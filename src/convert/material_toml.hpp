@@ -19,4 +19,7 @@ MaterialEntry material_entry(const std::string& name, const Keyword& material, c
 // The shortest text that reads back as the same double.
 std::string toml_number(double value);
 
+// A TOML basic string: quoted, with quotes and backslashes escaped and control characters dropped.
+std::string toml_string(const std::string& text);
+
 }  // namespace hvi::convert

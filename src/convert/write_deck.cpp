@@ -16,15 +16,6 @@ namespace hvi::convert {
 
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) >= 0x20) out += c;
-  }
-  return out + "\"";
-}
-
 std::string vec(const Vec3& v) {
   return "[" + toml_number(v[0]) + ", " + toml_number(v[1]) + ", " + toml_number(v[2]) + "]";
 }
@@ -72,7 +63,7 @@ class DeckWriter {
          << "# Pairs of parts without a *CONTACT keyword do not interact (kind = \"none\"; two SPH parts: \"kernel\"),\n"
          << "# as in LS-DYNA. docs/convert.md lists what each keyword becomes.\n";
     for (const std::string& w : m_.warnings) deck << "# " << w << "\n";
-    if (!m_.title.empty()) deck << "title = " << quoted(m_.title) << "\n";
+    if (!m_.title.empty()) deck << "title = " << toml_string(m_.title) << "\n";
     deck << "\n[run]\nend_time = " << toml_number(*m_.end_time) << "  # *CONTROL_TERMINATION ENDTIM\n";
     if (m_.cfl) deck << "cfl = " << toml_number(*m_.cfl) << "  # *CONTROL_TIMESTEP TSSFAC\n";
     if (m_.output_interval)
@@ -160,8 +151,8 @@ class DeckWriter {
       BodyInfo& info = bodies_[id];
       const Section& s = section_of(part);
       const std::string material = material_names_.at({part.material, part.eos});
-      deck << "\n[[body]]\n# *PART " << id << " " << where_text(part.where) << "\nname = " << quoted(info.name)
-           << "\nmaterial = " << quoted(material) << "\n";
+      deck << "\n[[body]]\n# *PART " << id << " " << where_text(part.where) << "\nname = " << toml_string(info.name)
+           << "\nmaterial = " << toml_string(material) << "\n";
       if (s.sph) {
         if (solids.count(id)) throw InputError(part.where, "*PART SECID", "an SPH section, but the part has solid elements");
         if (!particles.count(id)) throw InputError(part.where, "*PART PID", "the part has no *ELEMENT_SPH particles");
@@ -216,7 +207,7 @@ class DeckWriter {
          << "element = " << (s.element_form == 2 ? "\"bbar\"" : "\"one_point\"") << "  # *SECTION_SOLID ELFORM "
          << s.element_form << "\n";
     hourglass(deck, part);
-    deck << "shape = { kind = \"mesh_file\", file = " << quoted(file) << ", format = \"lsdyna\" }\n";
+    deck << "shape = { kind = \"mesh_file\", file = " << toml_string(file) << ", format = \"lsdyna\" }\n";
   }
 
   // *HOURGLASS: HGID IHQ QM; IHQ 1-3 viscous, 4-5 stiffness (Flanagan-Belytschko), QM the coefficient.
@@ -251,7 +242,7 @@ class DeckWriter {
     out_.files.push_back({file, csv.str()});
     deck << "spacing = " << toml_number(info.spacing)
          << (s.initial_h > 0 ? "  # *SECTION_SPH SPHINI / CSLH\n" : "  # the cube root of the median particle volume\n")
-         << "shape = { kind = \"particle_file\", file = " << quoted(file) << " }\n";
+         << "shape = { kind = \"particle_file\", file = " << toml_string(file) << " }\n";
   }
 
   // The parts a set or id of type `type` names: 2 part set, 3 part (LS-DYNA's STYP/MSTYP).
@@ -290,7 +281,7 @@ class DeckWriter {
       const double norm = std::hypot(axis[0], axis[1], axis[2]);
       if (omega != 0 && !(norm > 0)) g.fail("NX", "a spin (OMEGA) needs its axis NX, NY, NZ");
       for (const std::int64_t p : parts) {
-        deck << "\n[[initial]]\n# " << k.name << " " << where_text(k.where) << "\nbody = " << quoted(bodies_.at(p).name)
+        deck << "\n[[initial]]\n# " << k.name << " " << where_text(k.where) << "\nbody = " << toml_string(bodies_.at(p).name)
              << "\nvelocity = " << vec({f.number("VX"), f.number("VY"), f.number("VZ")}) << "\n";
         if (omega != 0) {
           deck << "angular_velocity = " << vec({omega * axis[0] / norm, omega * axis[1] / norm, omega * axis[2] / norm})
@@ -318,7 +309,7 @@ class DeckWriter {
         if (fix.empty()) continue;  // rotations only: solids and particles have none
         for (const auto& [part, box] : node_set_boxes(f, "NSID"))
           deck << "\n[[boundary]]\n# " << k.name << " " << where_text(f.where()) << " (node set "
-               << f.integer("NSID", 0) << ")\nbody = " << quoted(bodies_.at(part).name)
+               << f.integer("NSID", 0) << ")\nbody = " << toml_string(bodies_.at(part).name)
                << "\nregion = { kind = \"box\", min = " << vec(box.first) << ", max = " << vec(box.second)
                << " }\nfix = [" << fix << "]\n";
       }
@@ -389,8 +380,8 @@ class DeckWriter {
     if (!paired_.insert(key).second)
       throw InputError(k.where, k.name, "parts " + std::to_string(a) + " and " + std::to_string(b) +
                                             " are already in a contact: hvi takes one per pair");
-    deck << "\n[[contact]]\n# " << k.name << " " << where_text(k.where) << "\nbodies = [" << quoted(bodies_.at(a).name);
-    if (a != b) deck << ", " << quoted(bodies_.at(b).name);
+    deck << "\n[[contact]]\n# " << k.name << " " << where_text(k.where) << "\nbodies = [" << toml_string(bodies_.at(a).name);
+    if (a != b) deck << ", " << toml_string(bodies_.at(b).name);
     deck << "]\n" << settings;
   }
 
@@ -436,7 +427,7 @@ class DeckWriter {
     for (auto a = bodies_.begin(); a != bodies_.end(); ++a)
       for (auto b = std::next(a); b != bodies_.end(); ++b) {
         if (paired_.count(std::minmax(a->first, b->first))) continue;
-        deck << "\n[[contact]]\nbodies = [" << quoted(a->second.name) << ", " << quoted(b->second.name) << "]\nkind = "
+        deck << "\n[[contact]]\nbodies = [" << toml_string(a->second.name) << ", " << toml_string(b->second.name) << "]\nkind = "
              << (a->second.sph && b->second.sph ? "\"kernel\"" : "\"none\"") << "  # no *CONTACT between them\n";
       }
   }
@@ -476,7 +467,7 @@ class DeckWriter {
         }
         for (const std::int64_t p : parts)
           deck << "\n[[detonation]]\n# " << k.name << " " << where_text(f.where()) << "\nbody = "
-               << quoted(bodies_.at(p).name) << "\npoint = " << vec({f.number("X"), f.number("Y"), f.number("Z")})
+               << toml_string(bodies_.at(p).name) << "\npoint = " << vec({f.number("X"), f.number("Y"), f.number("Z")})
                << "\ntime = " << toml_number(f.number("LT")) << "\n";
       }
     }
