@@ -3,13 +3,14 @@
 # tests/bench/fxrip/surrogate_oblique_60.toml (the surrogate at 800 m/s and 60 degrees on 10.5 mm
 # MARS 300), renders its field outputs as radiographs with hvi radiograph (beam along y, normal to
 # the plane of obliquity; 1 % noise; the plate left out with --mu 1=0), tracks the surrogate's
-# remainder with FXRIP (PMA, NR, NR+) and compares, frame by frame, FXRIP's rotation since the first
-# frame and its velocity with the simulation's (the principal axis and centre of the surrogate's
+# remainder with FXRIP (PMA, NR, NR+) from 20 us on and compares, frame by frame, FXRIP's rotation
+# since 20 us and its velocity with the simulation's (the principal axis and centre of the surrogate's
 # projected mass, hvi radiograph's truth). Writes OUT/errors.csv and OUT/rotation_error.png (the
 # error against time for each method, as the thesis's Fig. 5.21) and prints the table.
 # About 5 minutes on 2 cores. Figures in docs/fxrip.md "Validation on an oblique impact".
 #
 # Usage: scripts/fxrip_validation.sh [OUT (default out/fxrip_validation)] [RANKS (default 2)]
+#        (SKIP_RUN=1: reuse OUT/run from an earlier call)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 out=${1:-$root/out/fxrip_validation}
@@ -19,14 +20,25 @@ python=/usr/bin/python3
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 mkdir -p "$out"
 SECONDS=0
-mpirun -n "$ranks" "$hvi" run "$root/tests/bench/fxrip/surrogate_oblique_60.toml" --out "$out/run" >"$out/run.log" 2>&1
+[[ ${SKIP_RUN:-0} == 1 && -f $out/run/output_000010.h5 ]] ||
+  mpirun -n "$ranks" "$hvi" run "$root/tests/bench/fxrip/surrogate_oblique_60.toml" --out "$out/run" >"$out/run.log" 2>&1
 echo "fxrip_validation: the impact ran in ${SECONDS} s on $ranks ranks"
 "$hvi" radiograph "$out/run" --out "$out/radiographs" --beam y --size 1000,500 --noise 0.01 --mu 1=0 >"$out/radiograph.log"
+# FXRIP tracks a rigid remainder: from the first frame after the impact (20 us; frame 0 is the
+# surrogate before it touches, and it bends in the first 20 us), as the thesis's radiographs of the
+# remainder are.
+"$python" - "$out/radiographs/sequence.json" "$out/radiographs/after_impact.json" <<'PY'
+import json, sys
+seq = json.load(open(sys.argv[1]))
+seq["frames"] = seq["frames"][1:]
+seq["truth"]["frames"] = seq["truth"]["frames"][1:]
+json.dump(seq, open(sys.argv[2], "w"), indent=1)
+PY
 pick=$("$python" -c 'import json,sys; c=json.load(open(sys.argv[1]))["truth"]["frames"][0]["bodies"][0]["centre_px"]; print("%d,%d" % tuple(c))' \
-  "$out/radiographs/sequence.json")
-"$python" "$root/scripts/fxrip/fxrip.py" track --sequence "$out/radiographs/sequence.json" --pick "$pick" \
+  "$out/radiographs/after_impact.json")
+"$python" "$root/scripts/fxrip/fxrip.py" track --sequence "$out/radiographs/after_impact.json" --pick "$pick" \
   --method pma nr nrplus --out "$out/track.csv" >"$out/track.log"
-"$python" - "$out/radiographs/sequence.json" "$out/track.csv" "$out" <<'PY'
+"$python" - "$out/radiographs/after_impact.json" "$out/track.csv" "$out" <<'PY'
 import csv, json, math, sys
 import matplotlib
 matplotlib.use("Agg")
@@ -63,6 +75,7 @@ plt.axhline(0, color="grey", lw=0.5)
 plt.xlabel("time (us)")
 plt.ylabel("rotation error (deg)")
 plt.title("FXRIP on hvi radiographs: surrogate, 800 m/s, 60 deg")
+plt.xlim(left=0)
 plt.legend()
 plt.tight_layout()
 plt.savefig(sys.argv[3] + "/rotation_error.png", dpi=120)
