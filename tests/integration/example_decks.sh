@@ -6,7 +6,8 @@
 #     (start), output_000001.h5 (end), history.csv (header + rows up to step 10), run.log (ending
 #     "done: 10 steps") and the end-of-run checkpoint_000000010.h5; output.xdmf takes the particle
 #     or node positions of both output files;
-#   - the same 10 steps run a second time on 2 ranks, and every dataset of the two final checkpoints
+#   - the same 10 steps run a second time on 2 ranks (all decks but sphere_plate_sph, whose set-up
+#     alone takes 35 s a run; REPEAT_ALL=1 includes it), and every dataset of the two final checkpoints
 #     (the whole state: particles, nodes, elements, clock, ledger) carries the same row checksum
 #     (docs/output.md "Checksums": a hash of every bit of every row), the root attributes the same
 #     values.
@@ -87,6 +88,13 @@ for deck in "${decks[@]}"; do
   fi
 
   [[ -s $out/$checkpoint ]] || continue
+  # sphere_plate_sph's 1.56 million particles take 35 s a run to set up on 2 cores (CI time): its
+  # SPH plate and its contact with the sphere repeat in the other SPH decks. By hand:
+  # REPEAT_ALL=1.
+  if [[ $name == sphere_plate_sph && ${REPEAT_ALL:-0} != 1 ]]; then
+    echo "   not repeated (set-up bound; REPEAT_ALL=1 repeats it)"
+    continue
+  fi
   timeout 600 "$MPIEXEC" --oversubscribe -n 2 "$HVI" run "$deck" --max-steps $STEPS --out "${out}_again" \
     >"$name.again.log" 2>&1 || { fail "$name: the second run failed"; tail -3 "$name.again.log"; continue; }
   fingerprint "$out/$checkpoint" >"$name.fingerprint" && fingerprint "${out}_again/$checkpoint" >"$name.again.fingerprint" ||

@@ -28,10 +28,10 @@ namespace {
 
 constexpr double kRadius = 10e-3, kSpeed = 25.0;
 
-std::string deck(const std::string& contact) {
+std::string deck(const std::string& contact, const std::string& end_time = "60e-6") {
   return R"(
 [run]
-end_time = 60e-6
+end_time = )" + end_time + R"(
 [[material]]
 name = "steel"
 include = "materials/steel_elastic.toml"
@@ -57,9 +57,9 @@ struct Collision {
   double restitution = 0.0, worst_energy = 0.0, worst_momentum = 0.0;
 };
 
-Collision collide(const std::string& name, const std::string& contact) {
+Collision collide(const std::string& name, const std::string& contact, const std::string& end_time = "60e-6") {
   const std::string dir = hvi::test::scratch_dir(name + "_np" + std::to_string(hvi::test::comm_size()));
-  const hvi::deck::Model model = hvi::test::parse_deck_text(dir, "spheres.toml", deck(contact));
+  const hvi::deck::Model model = hvi::test::parse_deck_text(dir, "spheres.toml", deck(contact, end_time));
   hvi::driver::Simulation sim(model, MPI_COMM_WORLD);
   Collision out;
   double m_v = 0.0;
@@ -154,7 +154,9 @@ shape = { kind = "box", min = [0, 0, -0.3e-3], max = [5e-3, 5e-3, 4.7e-3] }
 }
 
 TEST(SphSphereCollision, NoneLetsThemPassThrough) {
-  const Collision c = collide("sphere_collision_none", "[[contact]]\nbodies = [\"left\", \"right\"]\nkind = \"none\"\n");
+  // By 35 us the spheres overlap by 0.65 mm (they touch at 22 us): a contact would have pushed.
+  const Collision c =
+      collide("sphere_collision_none", "[[contact]]\nbodies = [\"left\", \"right\"]\nkind = \"none\"\n", "35e-6");
   if (hvi::test::comm_rank() == 0) std::printf("none: restitution %.15f\n", c.restitution);
   EXPECT_EQ(c.first_contact, -1.0);
   EXPECT_NEAR(c.restitution, -1.0, 1e-12) << "each sphere keeps its velocity";
