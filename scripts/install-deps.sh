@@ -18,6 +18,9 @@ packages=(
   python3-h5py python3-numpy python3-matplotlib python3-opencv
   # FXRIP's window (scripts/fxrip/gui.py) and its test under a virtual X server
   python3-tk xvfb
+  # ParaView: scripts/render.py (pvpython is in python3-paraview) and the tests that open the
+  # output with it; Mesa's software OpenGL for rendering under Xvfb; PIL to read pictures back
+  paraview python3-paraview libgl1-mesa-dri libglx-mesa0 python3-pil
   # the parsers' fuzz targets (tests/fuzz: libFuzzer with clang)
   clang libclang-rt-14-dev
 )
