@@ -1,7 +1,8 @@
+#!/usr/bin/python3
 """A PNG of an hvi field output: the pictures in README.md and docs/, and a quick look at a run.
 
-    xvfb-run -a pvpython scripts/render.py OUTPUT [--field NAME] [--component magnitude|x|y|z|N]
-        [--time T | --step K] [--view x|y|z|-x|-y|-z|iso] [--clip x|y|z] [--range LOW,HIGH]
+    scripts/render.py OUTPUT [--field NAME] [--component magnitude|x|y|z|N]
+        [--time T | --step K] [--view x|y|z|-x|-y|-z|iso|X,Y,Z] [--clip x|y|z] [--range LOW,HIGH]
         [--show-eroded] [--flat] [--size W,H] [--zoom F] [--title TEXT] --out PICTURE.png
 
 OUTPUT is a run's output folder or its output.xdmf (docs/output.md). The particles are drawn as
@@ -12,23 +13,26 @@ von_mises, temperature, density, velocity, ...); a vector is drawn by --componen
 magnitude). Eroded elements are left out (the `eroded` cell field is not 0) unless --show-eroded.
 
 --time picks the output nearest T (s), --step the K-th output (from 0; -1, the default, is the
-last). --view is the direction the camera looks from (iso: from +x, -y, +z; the x, y and z views
-are parallel projections, so lengths in the picture are to scale). --clip cuts the model at its
-centre plane normal to the axis and takes away the half on the camera's side (a section through a
-Taylor bar's foot or a plate's crater: --view y --clip y), whole elements and particles. --zoom magnifies the
-fitted view. --flat draws unlit colours without element edges: each pixel then has the colour
-map's colour of the value it shows, to read values off a picture.
+last). --view is the direction the camera looks from (iso: from +x, -y, +z; X,Y,Z: from that
+direction, z up); the x, y and z views are parallel projections, so lengths in the picture are to
+scale. --clip cuts the model at its centre plane normal to the axis and takes away the half on the
+camera's side, whole elements and particles (a section through a Taylor bar's foot or a plate's
+crater: --view y --clip y). --zoom magnifies the fitted view. --flat draws unlit colours without
+element edges: each pixel then has the colour map's colour of the value it shows, to read values
+off a picture.
 
-Prints one line per drawn block (particles/elements drawn, eroded elements hidden), the clip
-plane, for the x, y
-and z views the picture's scale (its centre in the model's coordinates and its height in metres:
-a pixel is HEIGHT / H metres), and the time.
+Prints one line per drawn block (particles/elements drawn, eroded elements hidden), the clip plane,
+for the x, y and z views the picture's scale (its centre in the model's coordinates and its height
+in metres: a pixel is HEIGHT / H metres), and the time and colour range.
 Exit code 0, or 2 on bad input (no such output, an unknown field, a step out of range), with a
-message. Needs ParaView's pvpython (Debian: apt-get install paraview; scripts/install-deps.sh
-installs it) and, without a display, xvfb-run.
+message. Needs ParaView's Python modules (Debian's python3-paraview, which scripts/install-deps.sh
+installs; pvpython works as well) and, without a display, xvfb-run: with DISPLAY unset the script
+runs itself again under a virtual X server of its own.
 """
 import argparse
 import os
+import shutil
+import subprocess
 import sys
 
 VIEWS = {  # camera position relative to the focal point, and the view-up vector
@@ -60,7 +64,7 @@ def parse(argv):
     p.add_argument("--component", default="magnitude")
     p.add_argument("--time", type=float)
     p.add_argument("--step", type=int, default=-1)
-    p.add_argument("--view", choices=sorted(VIEWS), default="iso")
+    p.add_argument("--view", default="iso")
     p.add_argument("--clip", choices=["x", "y", "z"])
     p.add_argument("--range")
     p.add_argument("--show-eroded", action="store_true")
@@ -93,8 +97,48 @@ def component_index(component, option="--component"):
         fail(f"{option}: expected magnitude, x, y, z or a component number, got '{component}'")
 
 
+def under_virtual_display(args):
+    """Runs this script again under Xvfb when there is no display, and exits with its code."""
+    if os.environ.get("DISPLAY") or os.environ.get("HVI_RENDER_XVFB"):
+        return
+    width, height = pair(args.size, int, "--size")
+    if not shutil.which("xvfb-run"):
+        fail("no display (DISPLAY is unset) and no xvfb-run to make one (Debian: apt-get install xvfb)")
+    # -noreset: Xvfb otherwise resets when its last client leaves, and ParaView, which connects
+    # more than once, can find no display during the reset.
+    command = ["xvfb-run", "-a", "-s", f"-screen 0 {max(width, 1280)}x{max(height, 1024)}x24 -noreset",
+               sys.executable, os.path.abspath(__file__)] + sys.argv[1:]
+    sys.stdout.flush()
+    code = subprocess.call(command, env=dict(os.environ, HVI_RENDER_XVFB="1"))
+    os._exit(code)
+
+
+def camera_direction(text):
+    """--view: a named view, or X,Y,Z, the direction from the model to the camera (z up)."""
+    if text in VIEWS:
+        return VIEWS[text]
+    try:
+        towards = tuple(float(v) for v in text.split(","))
+    except ValueError:
+        towards = ()
+    if len(towards) != 3 or not any(towards):
+        fail(f"--view: expected one of {', '.join(VIEWS)} or a direction X,Y,Z, got '{text}'")
+    horizontal = abs(towards[0]) + abs(towards[1])
+    return towards, ((0, 0, 1) if horizontal > 1e-6 * abs(towards[2]) else (0, 1, 0))
+
+
+def time_label(time):
+    """t in the unit that suits it: us for an impact, ms or s for slower runs (Sedov's t = 0.3)."""
+    if abs(time) < 1e-3:
+        return f"t = {time * 1e6:.1f} us"
+    if abs(time) < 1.0:
+        return f"t = {time * 1e3:.2f} ms"
+    return f"t = {time:.3g} s"
+
+
 def main(argv=None):
     args = parse(argv)
+    under_virtual_display(args)
     path = xdmf_path(args.output)
     width, height = pair(args.size, int, "--size")
     if width < 16 or height < 16 or width > 8192 or height > 8192:
@@ -106,7 +150,7 @@ def main(argv=None):
         from paraview import simple as pv
         from paraview import servermanager
     except ImportError:
-        fail("needs ParaView's pvpython (Debian: apt-get install paraview): run it as pvpython scripts/render.py")
+        fail("needs ParaView's Python modules (Debian: apt-get install python3-paraview, or run it with pvpython)")
 
     # One reader per grid ("particles", "mesh"), so that each gets its own representation. The
     # XDMF reader lists a grid once per output time, as "mesh", "mesh[1]", "mesh[2]", ...
@@ -139,8 +183,8 @@ def main(argv=None):
     if hasattr(view, "UseColorPaletteForBackground"):
         view.UseColorPaletteForBackground = 0
     view.OrientationAxesVisibility = 1
-    towards, up = VIEWS[args.view]
-    view.CameraParallelProjection = 0 if args.view == "iso" else 1
+    towards, up = camera_direction(args.view)
+    view.CameraParallelProjection = 1 if args.view in VIEWS and args.view != "iso" else 0
 
     # The whole model's bounds at this time: the clip planes and the camera are set from them.
     bounds = [float("inf"), float("-inf")] * 3
@@ -236,11 +280,12 @@ def main(argv=None):
     bar.WindowLocation = "Upper Right Corner"
     bar.Visibility = 1
 
-    label = pv.Text(Text=(args.title + "\n" if args.title else "") + f"t = {time * 1e6:.1f} us")
+    label = pv.Text(Text=(args.title + "\n" if args.title else "") + time_label(time))
     text = pv.Show(label, view)
     text.Color = [0, 0, 0]
     text.WindowLocation = "Upper Left Corner"
     text.FontSize = 16
+    text.Justification = "Left"
 
     camera = view.GetActiveCamera()
     norm = sum(c * c for c in towards) ** 0.5

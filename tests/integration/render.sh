@@ -16,10 +16,12 @@
 #   3. Hybrid, seen whole along z: the picture's silhouette (its non-white pixels near the model) is
 #      the model's projected bounding box (the particles drawn as discs of radius 0.4 h) to 2
 #      pixels on each side, on the scale render.py prints.
-#   4. Bad input exits 2 with a message: no such output, an unknown field (the message lists the
-#      output's fields), a step out of range, a bad --size.
-# About 40 s (two runs of 10 s, four pictures of 3-5 s). Needs pvpython (scripts/install-deps.sh
-# installs Debian's paraview) and xvfb-run.
+#   4. Without a display (DISPLAY unset, as a user on a cluster node), render.py starts an Xvfb of its
+#      own and writes the picture of the asked size.
+#   5. Bad input exits 2 with a message: no such output, an unknown field (the message lists the
+#      output's fields), a step out of range, a bad --size or --view.
+# About 60 s (two runs of 10 s, five pictures of 3-5 s). Needs ParaView's Python modules and
+# xvfb-run (scripts/install-deps.sh installs python3-paraview and xvfb).
 # Usage (tests/CMakeLists.txt): bash render.sh HVI_EXE SOURCE_DIR WORK_DIR MPIEXEC
 # processors: 2
 set -u
@@ -29,12 +31,14 @@ WORK=${3:?work dir}
 MPIEXEC=${4:?mpiexec}
 PYTHON=/usr/bin/python3
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
-for tool in pvpython xvfb-run; do
-  if ! command -v $tool >/dev/null 2>&1; then
-    echo "FAIL: $tool is not installed (scripts/install-deps.sh installs paraview and xvfb)"
-    exit 1
-  fi
-done
+if ! /usr/bin/python3 -c "import paraview.simple" 2>/dev/null; then
+  echo "FAIL: ParaView's Python modules are not installed (scripts/install-deps.sh installs python3-paraview)"
+  exit 1
+fi
+if ! command -v xvfb-run >/dev/null 2>&1; then
+  echo "FAIL: xvfb-run is not installed (scripts/install-deps.sh installs xvfb)"
+  exit 1
+fi
 
 HYBRID='/^name = "plate"/,/^shape/ { /^method = "fem"/d; s/^shape = .*/shape = { kind = "hybrid_plate", size = [16e-3, 16e-3], thickness = 2e-3, core_radius = 4e-3, center = [0, 0, -1e-3] }/ }; s/radius = 9e-3, inner_radius/radius = 12e-3, inner_radius/'
 cp -r "$SRC/tests/data/decks/materials" .
@@ -48,7 +52,7 @@ done
 
 # All pictures under one X server, started once.
 cat >pictures.sh <<SHELL
-render() { name=\$1; shift; pvpython "$SRC/scripts/render.py" "\$@" >\$name.out 2>\$name.err; echo \$? >\$name.code; }
+render() { name=\$1; shift; "$SRC/scripts/render.py" "\$@" >\$name.out 2>\$name.err; echo \$? >\$name.code; }
 render fe_section fe --view y --clip y --flat --field plastic_strain --range 0,1 --size 1000,800 --out fe_section.png
 render fe_eroded fe --view y --flat --show-eroded --size 400,300 --out fe_eroded.png
 render hybrid_section hybrid --view y --clip y --flat --field velocity --component z --size 1200,800 --zoom 1.5 --out hybrid_section.png
@@ -57,11 +61,15 @@ render no_output missing_folder --out x.png
 render bad_field fe --field plastic_stran --out x.png
 render bad_step fe --step 7 --out x.png
 render bad_size fe --size 100 --out x.png
+render bad_view fe --view sideways --out x.png
 SHELL
 # -noreset: Xvfb otherwise resets when its last client leaves, and a picture started during the
 # reset finds no display.
 timeout 600 xvfb-run -a -s "-screen 0 1600x1200x24 -noreset" bash pictures.sh
-for name in fe_section fe_eroded hybrid_section hybrid_whole; do
+# Without a display, as a user runs it: render.py starts an Xvfb of its own.
+(unset DISPLAY; "$SRC/scripts/render.py" fe --view iso --size 320,240 --out own_display.png >own_display.out 2>own_display.err
+ echo $? >own_display.code)
+for name in fe_section fe_eroded hybrid_section hybrid_whole own_display; do
   if [[ $(cat $name.code 2>/dev/null) != 0 ]]; then
     echo "FAIL: render.py $name exited with $(cat $name.code 2>/dev/null)"; tail -n 20 $name.err; exit 1
   fi
@@ -87,6 +95,8 @@ def read(name):
     text = open(f"{name}.out").read()
     scale = re.search(r"scale: centre (\S+) (\S+) (\S+), height (\S+) m over (\d+) pixels", text)
     clip = re.search(r"clip: kept y < (\S+) m", text)
+    if "--clip" in open("pictures.sh").read().split(f"render {name} ")[1].split("\n")[0] and not clip:
+        sys.exit(f"FAIL: {name}: render.py does not report keeping y < the centre plane:\n{text}")
     return (text, np.array([float(v) for v in scale.groups()[:3]]), float(scale.group(4)) / int(scale.group(5)),
             float(clip.group(1)) if clip else None)
 
@@ -194,6 +204,8 @@ found = (cols.min() + int(col_lo) - margin, cols.max() + int(col_lo) - margin,
 expected = (col_lo, col_hi, row_lo, row_hi)
 for side, f_, e_ in zip(("left", "right", "top", "bottom"), found, expected):
     check(abs(f_ - e_) <= 2, f"hybrid whole: the silhouette's {side} edge is at pixel {f_}, the model's at {e_:.1f}")
+size = Image.open("own_display.png").size
+check(size == (320, 240), f"render.py without a display wrote a picture of {size} pixels, expected (320, 240)")
 print(f"hybrid whole: silhouette {found}, the model's box {tuple(round(v, 1) for v in expected)}")
 
 for message in failures:
@@ -202,7 +214,7 @@ sys.exit(1 if failures else 0)
 PYTHON
 code=$?
 
-# ---- 4. bad input
+# ---- 5. bad input
 expect_bad() {  # name pattern
   local got
   got=$(cat $1.code)
@@ -214,5 +226,6 @@ expect_bad no_output "missing_folder: no output.xdmf there"
 expect_bad bad_field "'plastic_stran' is not in .*(it has: .*plastic_strain"
 expect_bad bad_step "the run has outputs 0-1"
 expect_bad bad_size "expected two comma-separated numbers"
+expect_bad bad_view "expected one of x, -x, y, -y, z, -z, iso or a direction X,Y,Z, got 'sideways'"
 ((code == 0)) && echo "render: all checks passed"
 exit $code
