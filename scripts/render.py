@@ -14,7 +14,8 @@ magnitude). Eroded elements are left out (the `eroded` cell field is not 0) unle
 
 --time picks the output nearest T (s), --step the K-th output (from 0; -1, the default, is the
 last). --view is the direction the camera looks from (iso: from +x, -y, +z; X,Y,Z: from that
-direction, z up); the x, y and z views are parallel projections, so lengths in the picture are to
+direction, z up; write --view=-1,0,1 when it starts with a minus); the x, y and z views are parallel
+projections, so lengths in the picture are to
 scale. --clip cuts the model at its centre plane normal to the axis and takes away the half on the
 camera's side, whole elements and particles (a section through a Taylor bar's foot or a plate's
 crater: --view y --clip y). --zoom magnifies the fitted view. --flat draws unlit colours without

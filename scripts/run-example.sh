@@ -30,6 +30,14 @@ echo "run-example: mpirun -n $ranks --oversubscribe $build/hvi run $deck $*"
 mpirun -n "$ranks" --oversubscribe "$build/hvi" run "$deck" "$@"
 
 [[ $out == /* ]] || out=$root/$out
+# A first look without opening ParaView: a section through the bar's axis (docs/output.md).
+picture=""
+if /usr/bin/python3 -c "import paraview.simple" >/dev/null 2>&1 &&
+  "$root/scripts/render.py" "$out" --view y --clip y --field plastic_strain --range 0,1.5 --size 600,800 \
+    --title "$deck" --out "$out/plastic_strain.png" >/dev/null 2>&1; then
+  picture="  plastic_strain.png the last output cut through the axis, coloured by plastic strain (scripts/render.py)
+"
+fi
 cat <<MSG
 
 run-example: done. The output is in $out:
@@ -38,7 +46,7 @@ run-example: done. The output is in $out:
   history.csv        energies and momentum over time
   run.log            what the run printed
   checkpoint_*.h5    restart files (hvi run $deck --restart FILE)
-Open it with:
+$pictureOpen it with:
   paraview $out/output.xdmf
 then show it as "Points" or "Point Gaussian" (one vertex per particle) and colour by
 plastic_strain; press Play to step through time. See docs/output.md.
