@@ -7,7 +7,9 @@
 # First LOW must stop and HIGH perforate (else exit 1), then each step runs the middle speed and
 # keeps the half that still brackets the limit, until the bracket is at most TOLERANCE wide.
 # Prints one line per run and writes OUT/v50.csv (speed, perforated, residual velocity, plug mass,
-# Recht-Ipson's v_bl from that run). Its last line: v50 = middle of the final bracket.
+# Recht-Ipson's v_bl from that run) and OUT/v50.png (scripts/plot_v50.py: the residual velocities,
+# the Recht-Ipson fit, v50, and V50_REFERENCE when set, a measured limit to compare with). The
+# table's last line: v50 = middle of the final bracket.
 # Recht-Ipson: v_r = m / (m + m_plug) sqrt(v0^2 - v_bl^2), so each perforating run gives
 # v_bl = sqrt(v0^2 - ((m + m_plug) v_r / m)^2) (m the impactor's mass, m_plug 0 without a plug): a
 # check that the bisection and the residual velocities agree.
@@ -71,3 +73,5 @@ done
 v50=$("$python" -c "print(f'{($low + $high) / 2:g}')")
 echo "v50: $v50 m/s (stopped at $low, perforated at $high; $out/v50.csv)"
 echo "v50,$v50,,," >> "$out/v50.csv"
+"$python" "$root/scripts/plot_v50.py" "$out/v50.csv" ${V50_REFERENCE:+--reference "$V50_REFERENCE"} >/dev/null &&
+  echo "v50: the residual velocities and the Recht-Ipson fit: $out/v50.png"

@@ -2,7 +2,8 @@
 # The plotting helpers run headless with Debian's python3 and write PNGs: scripts/plot_history.py
 # on a generated history.csv (docs/output.md columns plus the extras hvi writes) and
 # scripts/plot_fragments.py on a generated fragment table, with and without --expected-mass, and on
-# a distribution CSV, and scripts/ring_fragments.py on two generated ring runs (its table must count
+# a distribution CSV, scripts/plot_v50.py on a v50.csv whose residual velocities lie on a known
+# Recht-Ipson curve (its fit must give back a and v_bl), and scripts/ring_fragments.py on two generated ring runs (its table must count
 # the 32 fragments and the 4 of at least 1 g of each, and give the mean of the two seeds); each must
 # exit 0 and leave a non-empty PNG (checked by its signature). Bad
 # input (a CSV without the columns) must fail with a message. Without matplotlib the test is
@@ -38,6 +39,13 @@ with open("fragments.csv", "w") as f:
         f.write(f"{k + 1},{int(m / 1e-6)},{m:.10e},0,0,0,100,0,0,100,{0.5 * m * 1e4:.10e}\n")
 with open("fragments_distribution.csv", "w") as f:
     f.write("mass,count_greater_or_equal\n2.0e-03,1\n1.0e-03,3\n1.0e-04,10\n")
+# v50.csv as scripts/v50.sh writes it, residual velocities exactly on Recht-Ipson's curve
+# v_r = 0.8 sqrt(v^2 - 200^2): the fit must give back a = 0.8 and v_bl = 200 m/s.
+with open("v50.csv", "w") as f:
+    f.write("speed_m_s,perforated,residual_velocity_m_s,plug_mass_kg,recht_ipson_v_bl_m_s\n150,0,20.0,0,nan\n")
+    for v in (250.0, 300.0, 400.0):
+        f.write(f"{v},1,{0.8 * math.sqrt(v * v - 200.0**2):.12g},1e-4,nan\n")
+    f.write("v50,206.25,,,\n")
 with open("not_a_table.csv", "w") as f:
     f.write("a,b\n1,2\n")
 PYTHON
@@ -70,6 +78,16 @@ check_png normalised.png "plot_fragments.py --expected-mass"
 run distribution "$PYTHON" "$SRC/scripts/plot_fragments.py" fragments_distribution.csv distribution.png
 check_png distribution.png "plot_fragments.py on a distribution CSV"
 
+run v50 "$PYTHON" "$SRC/scripts/plot_v50.py" v50.csv --reference 210 --reference-label "a measured v50"
+check_png v50.png "plot_v50.py (default output name)"
+if ! grep -q "Recht-Ipson fit to 3 perforating runs: a = 0.8, v_bl = 200 m/s" v50.log; then
+  cat v50.log; echo "FAIL: plot_v50.py's Recht-Ipson fit does not give back a = 0.8, v_bl = 200 m/s"; fail=1
+fi
+"$PYTHON" "$SRC/scripts/plot_v50.py" not_a_table.csv bad.png >bad.log 2>&1
+if (($? != 2)) || ! grep -q "not a v50.csv" bad.log; then
+  cat bad.log; echo "FAIL: plot_v50.py on a table without its columns: expected exit 2 and a message"; fail=1
+fi
+
 for seed in 0 1; do
   mkdir -p "rings/ring_2e-3_seed$seed" && cp fragments.csv "rings/ring_2e-3_seed$seed/fragments_000001.csv" &&
     cp history.csv "rings/ring_2e-3_seed$seed/history.csv"
@@ -94,5 +112,5 @@ if "$PYTHON" "$SRC/scripts/plot_history.py" not_a_table.csv bad.png >bad.log 2>&
   fail=1
 fi
 
-((fail == 0)) && echo "OK: plot_history.py, plot_fragments.py and ring_fragments.py write PNGs"
+((fail == 0)) && echo "OK: plot_history.py, plot_fragments.py, plot_v50.py and ring_fragments.py write PNGs"
 exit $fail
