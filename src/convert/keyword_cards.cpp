@@ -55,18 +55,10 @@ CardFields::CardFields(const Keyword& keyword, std::size_t index, std::vector<Fi
   if (index >= keyword.cards.size()) return;
   const Card& card = keyword.cards[index];
   where_ = card.where;
-  const std::string_view text = card.text;
-  if (text.find(',') != std::string_view::npos) {
-    const auto parts = geometry::detail::split_commas(text);
-    for (std::size_t i = 0; i < fields_.size() && i < parts.size(); ++i) values_[i] = std::string(trim(parts[i]));
-    return;
-  }
-  std::size_t start = 0;
+  const auto parts = geometry::detail::split_card(card.text, widths, fields_.size());
   for (std::size_t i = 0; i < fields_.size(); ++i) {
-    const int width = widths[std::min(i, widths.size() - 1)];
-    columns_[i] = static_cast<int>(start) + 1;
-    if (start < text.size()) values_[i] = std::string(trim(text.substr(start, width)));
-    start += width;
+    values_[i] = std::string(parts[i].text);
+    columns_[i] = parts[i].column;
   }
 }
 
@@ -107,21 +99,13 @@ void CardFields::fail(const std::string& name, const std::string& message) const
 std::vector<std::int64_t> integer_list(const Keyword& keyword, std::size_t first, int width) {
   std::vector<std::int64_t> out;
   for (std::size_t c = first; c < keyword.cards.size(); ++c) {
-    const std::string_view text = keyword.cards[c].text;
-    std::vector<std::string_view> parts;
-    if (text.find(',') != std::string_view::npos) {
-      parts = geometry::detail::split_commas(text);
-    } else {
-      for (std::size_t start = 0; start < text.size(); start += width) parts.push_back(text.substr(start, width));
-    }
-    for (std::size_t k = 0; k < parts.size(); ++k) {
-      const std::string_view field = trim(parts[k]);
-      if (field.empty()) continue;
-      const auto value = geometry::detail::to_integer(field);
+    for (const auto& field : geometry::detail::split_card(keyword.cards[c].text, {width})) {
+      if (field.text.empty()) continue;
+      const auto value = geometry::detail::to_integer(field.text);
       if (!value) {
         SourceLocation at = keyword.cards[c].where;
-        at.column = text.find(',') != std::string_view::npos ? 0 : static_cast<int>(k) * width + 1;
-        throw InputError(at, keyword.name, "expected an integer id, got '" + std::string(field) + "'");
+        at.column = field.column;
+        throw InputError(at, keyword.name, "expected an integer id, got '" + std::string(field.text) + "'");
       }
       if (*value != 0) out.push_back(*value);
     }

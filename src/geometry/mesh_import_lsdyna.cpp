@@ -20,23 +20,8 @@ std::string upper(std::string_view s) {
   return out;
 }
 
-// The fields of a card: split at commas when it has any, else cut at the given column widths
-// (the last width repeats). Blank fields are empty.
-std::vector<std::string_view> card_fields(std::string_view card, std::initializer_list<std::size_t> widths) {
-  if (card.find(',') != std::string_view::npos) return detail::split_commas(card);
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  auto width = widths.begin();
-  while (start < card.size()) {
-    fields.push_back(detail::trim(card.substr(start, *width)));
-    start += *width;
-    if (std::next(width) != widths.end()) ++width;
-  }
-  return fields;
-}
-
-std::string_view field_or_blank(const std::vector<std::string_view>& fields, std::size_t i) {
-  return i < fields.size() ? fields[i] : std::string_view{};
+std::string_view field_or_blank(const std::vector<detail::CardField>& fields, std::size_t i) {
+  return i < fields.size() ? fields[i].text : std::string_view{};
 }
 
 class KeywordReader {
@@ -88,7 +73,7 @@ class KeywordReader {
   }
 
   void read_node(std::string_view line) {
-    const auto fields = card_fields(line, {8, 16, 16, 16, 8, 8});
+    const auto fields = detail::split_card(line, {8, 16, 16, 16, 8, 8});
     raw_.node_id.push_back(integer(field_or_blank(fields, 0), "the node id (columns 1-8)"));
     raw_.node_line.push_back(text_.line_number());
     Vec3 x{0, 0, 0};  // blank coordinates are 0, as in LS-DYNA
@@ -109,7 +94,7 @@ class KeywordReader {
 
   // One card "eid pid n1..n8", or "eid pid" followed by a card "n1..n8 [n9 n10]".
   void read_solid(std::string_view line) {
-    const auto fields = card_fields(line, {8});
+    const auto fields = detail::split_card(line, {8});
     if (pending_) {
       const Pending element = *pending_;
       pending_.reset();
@@ -119,17 +104,17 @@ class KeywordReader {
     const Pending element{integer(field_or_blank(fields, 0), "the element id (columns 1-8)"), text_.line_number()};
     integer(field_or_blank(fields, 1), "the part id (columns 9-16)");
     const bool nodes_follow = std::all_of(fields.begin() + std::min<std::size_t>(2, fields.size()), fields.end(),
-                                          [](std::string_view f) { return f.empty(); });
+                                          [](const detail::CardField& f) { return f.text.empty(); });
     if (nodes_follow) pending_ = element;
     else add_solid(element, fields, 2);
   }
 
-  void add_solid(const Pending& element, const std::vector<std::string_view>& fields, std::size_t first_node) {
+  void add_solid(const Pending& element, const std::vector<detail::CardField>& fields, std::size_t first_node) {
     std::array<std::int64_t, 8> nodes;
     for (std::size_t c = 0; c < 8; ++c)
       nodes[c] = integer(field_or_blank(fields, first_node + c), "node n" + std::to_string(c + 1));
     for (std::size_t i = first_node + 8; i < fields.size(); ++i)
-      if (!fields[i].empty() && detail::to_integer(fields[i]) != 0)
+      if (!fields[i].text.empty() && detail::to_integer(fields[i].text) != 0)
         text_.fail("more than 8 nodes: only 8-node hexahedra are supported");
     raw_.element_id.push_back(element.id);
     raw_.element_nodes.push_back(nodes);

@@ -55,6 +55,30 @@ std::vector<std::string_view> split_commas(std::string_view line) {
   }
 }
 
+std::vector<CardField> split_card(std::string_view card, const std::vector<int>& widths, std::size_t at_least) {
+  std::vector<CardField> fields;
+  if (card.find(',') != std::string_view::npos) {
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = card.find(',', start);
+      const std::size_t length = comma == std::string_view::npos ? std::string_view::npos : comma - start;
+      fields.push_back({trim(card.substr(start, length)), static_cast<int>(start) + 1});
+      if (comma == std::string_view::npos) break;
+      start = comma + 1;
+    }
+    while (fields.size() < at_least) fields.push_back({});
+    return fields;
+  }
+  std::size_t start = 0;
+  for (std::size_t i = 0; start < card.size() || i < at_least; ++i) {
+    const auto width = static_cast<std::size_t>(widths[std::min(i, widths.size() - 1)]);
+    fields.push_back({start < card.size() ? trim(card.substr(start, width)) : std::string_view{},
+                      static_cast<int>(start) + 1});
+    start += width;
+  }
+  return fields;
+}
+
 std::optional<double> to_double(std::string_view token) {
   if (!token.empty() && token.front() == '+') token.remove_prefix(1);
   double value = 0.0;

@@ -38,6 +38,18 @@ std::string_view trim(std::string_view s);
 std::vector<std::string_view> split_words(std::string_view line);
 std::vector<std::string_view> split_commas(std::string_view line);
 
+// One field of an LS-DYNA keyword card: its text without blanks and its 1-based column.
+struct CardField {
+  std::string_view text;
+  int column = 0;
+};
+
+// The fields of an LS-DYNA keyword card (a *NODE, *ELEMENT_SOLID or material card): split at commas
+// when it has any ("free format"), else cut at fixed column widths, the last width repeating to the
+// card's end. At least at_least fields, blank ones empty (a fixed-width blank field keeps its
+// column, so a message about it can point there; a blank comma field has column 0).
+std::vector<CardField> split_card(std::string_view card, const std::vector<int>& widths, std::size_t at_least = 0);
+
 // The whole token as a number, or nullopt (no partial parses: "1.5x" is not a number).
 std::optional<double> to_double(std::string_view token);
 std::optional<std::int64_t> to_integer(std::string_view token);

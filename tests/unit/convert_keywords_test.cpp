@@ -111,8 +111,8 @@ TEST(ConvertMaterials, LinearPolynomialSpecialCases) {
   const auto bulk = convert_text(one_hex_deck(jc + "*EOS_LINEAR_POLYNOMIAL\n2,0,76e9\n", 2));
   EXPECT_NE(bulk.toml.find("eos = { kind = \"linear\", bulk_modulus = 7.6e+10 }"), std::string::npos) << bulk.toml;
   const std::string message = error_of(one_hex_deck(jc + "*EOS_LINEAR_POLYNOMIAL\n2,0,76e9,1e9\n", 2));
-  // A comma-separated card has no columns: the message names the line and the field.
-  EXPECT_NE(message.find("model.k:25: error: '*EOS_LINEAR_POLYNOMIAL C2'"), std::string::npos) << message;
+  // In a comma-separated card the column is where the field starts: "2,0,76e9,1e9" has C2 at 10.
+  EXPECT_NE(message.find("model.k:25:10: error: '*EOS_LINEAR_POLYNOMIAL C2'"), std::string::npos) << message;
 }
 
 TEST(ConvertConditions, SpinAxisIsNormalisedAndPartsWithoutContactDoNotMeet) {
