@@ -26,7 +26,7 @@ declare -A views=(
   [sphere_plate_fem]="--view y --clip y --field plastic_strain --range 0,1 --size 900,600 --zoom 2.5"
   [sphere_plate_hybrid]="--view y --clip y --field plastic_strain --range 0,1 --size 900,600 --zoom 2.5"
   [sphere_plate_sph]="--view y --clip y --field plastic_strain --range 0,1 --size 900,600 --zoom 2.5"
-  [ring_2x1]="--view 0.3,-1,0.6 --field damage --range 0,1 --size 900,600"
+  [ring_2x1]="--bodies 0 --view 0.2,-0.6,1 --field damage --range 0,1 --size 900,600 --zoom 2.2"
   [detonation_column]="--view y --clip y --field pressure --size 600,800"
   [sedov_hex]="--view=-1,-1,-0.8 --field pressure --size 900,600"
 )

@@ -3,7 +3,7 @@
 
     scripts/render.py OUTPUT [--field NAME] [--component magnitude|x|y|z|N]
         [--time T | --step K] [--view x|y|z|-x|-y|-z|iso|X,Y,Z] [--clip x|y|z] [--range LOW,HIGH]
-        [--show-eroded] [--flat] [--size W,H] [--zoom F] [--title TEXT] --out PICTURE.png
+        [--bodies I,J,...] [--show-eroded] [--flat] [--size W,H] [--zoom F] [--title TEXT] --out PICTURE.png
 
 OUTPUT is a run's output folder or its output.xdmf (docs/output.md). The particles are drawn as
 shaded spheres of radius 0.4 h (h their smoothing length, about half a particle spacing), the mesh
@@ -11,6 +11,8 @@ as a surface with faint element edges, both coloured by --field through one colo
 or cell field of the output that the two share by name (plastic_strain, damage, pressure,
 von_mises, temperature, density, velocity, ...); a vector is drawn by --component (default its
 magnitude). Eroded elements are left out (the `eroded` cell field is not 0) unless --show-eroded.
+--bodies draws only the deck's [[body]] entries of those 0-based indices (the `body` field: the
+ring without the explosive's products, say); the view fits what is drawn.
 
 --time picks the output nearest T (s), --step the K-th output (from 0; -1, the default, is the
 last). --view is the direction the camera looks from (iso: from +x, -y, +z; X,Y,Z: from that
@@ -68,6 +70,7 @@ def parse(argv):
     p.add_argument("--view", default="iso")
     p.add_argument("--clip", choices=["x", "y", "z"])
     p.add_argument("--range")
+    p.add_argument("--bodies")
     p.add_argument("--show-eroded", action="store_true")
     p.add_argument("--flat", action="store_true")
     p.add_argument("--size", default="1200,800")
@@ -187,11 +190,39 @@ def main(argv=None):
     towards, up = camera_direction(args.view)
     view.CameraParallelProjection = 1 if args.view in VIEWS and args.view != "iso" else 0
 
-    # The whole model's bounds at this time: the clip planes and the camera are set from them.
-    bounds = [float("inf"), float("-inf")] * 3
-    for reader in readers.values():
+    bodies = None
+    if args.bodies:
+        try:
+            bodies = sorted({int(v) for v in args.bodies.split(",")})
+        except ValueError:
+            fail(f"--bodies: expected 0-based body indices I,J,..., got '{args.bodies}'")
+        if len(bodies) != bodies[-1] - bodies[0] + 1:  # one Threshold takes a range
+            fail(f"--bodies: give consecutive indices (a range), got '{args.bodies}'")
+    # What is drawn of each grid: its data, without eroded elements, of the chosen bodies.
+    selected, hidden = {}, {}
+    for name, reader in readers.items():
         reader.UpdatePipeline(time)
-        b = reader.GetDataInformation().GetBounds()
+        source, hidden[name] = reader, 0
+        if name == "mesh" and "eroded" in reader.CellData.keys() and not args.show_eroded:
+            if reader.CellData["eroded"].GetRange()[1] > 0:
+                cells_before = reader.GetDataInformation().GetNumberOfCells()
+                source = pv.Threshold(Input=source, Scalars=["CELLS", "eroded"])
+                source.LowerThreshold, source.UpperThreshold = 0, 0
+                source.UpdatePipeline(time)
+                hidden[name] = cells_before - source.GetDataInformation().GetNumberOfCells()
+        if bodies is not None:
+            association = "POINTS" if name == "particles" else "CELLS"
+            source = pv.Threshold(Input=source, Scalars=[association, "body"])
+            source.LowerThreshold, source.UpperThreshold = bodies[0], bodies[-1]
+            source.UpdatePipeline(time)
+        selected[name] = source
+    if bodies is not None and not any(s.GetDataInformation().GetNumberOfPoints() for s in selected.values()):
+        fail(f"--bodies: no particle or element of bodies {args.bodies} at t = {time:.6g} s")
+
+    # The bounds of what is drawn at this time: the clip planes and the camera are set from them.
+    bounds = [float("inf"), float("-inf")] * 3
+    for source in selected.values():
+        b = source.GetDataInformation().GetBounds()
         for axis in range(3):
             bounds[2 * axis] = min(bounds[2 * axis], b[2 * axis])
             bounds[2 * axis + 1] = max(bounds[2 * axis + 1], b[2 * axis + 1])
@@ -210,17 +241,8 @@ def main(argv=None):
         lut.VectorComponent = component
     low, high = float("inf"), float("-inf")
 
-    for name, reader in readers.items():
-        source = reader
-        eroded_hidden = 0
-        if name == "mesh" and "eroded" in reader.CellData.keys() and not args.show_eroded:
-            eroded_range = reader.CellData["eroded"].GetRange()
-            if eroded_range[1] > 0:
-                cells_before = reader.GetDataInformation().GetNumberOfCells()
-                source = pv.Threshold(Input=source, Scalars=["CELLS", "eroded"])
-                source.LowerThreshold, source.UpperThreshold = 0, 0
-                source.UpdatePipeline(time)
-                eroded_hidden = cells_before - source.GetDataInformation().GetNumberOfCells()
+    for name, source in selected.items():
+        eroded_hidden = hidden[name]
         if args.clip:
             axis = "xyz".index(args.clip)
             normal = [0.0, 0.0, 0.0]

@@ -16,7 +16,7 @@
 #   3. Hybrid, seen whole along z: the picture's silhouette (its non-white pixels near the model) is
 #      the model's projected bounding box (the particles drawn as discs of radius 0.4 h) to 2
 #      pixels on each side, on the scale render.py prints.
-#   4. Without a display (DISPLAY unset, as a user on a cluster node), render.py starts an Xvfb of its
+#   4. --bodies 0 draws the projectile's elements alone. Without a display (DISPLAY unset, as a user on a cluster node), render.py starts an Xvfb of its
 #      own and writes the picture of the asked size.
 #   5. Bad input exits 2 with a message: no such output, an unknown field (the message lists the
 #      output's fields), a step out of range, a bad --size or --view.
@@ -57,6 +57,7 @@ render fe_section fe --view y --clip y --flat --field plastic_strain --range 0,1
 render fe_eroded fe --view y --flat --show-eroded --size 400,300 --out fe_eroded.png
 render hybrid_section hybrid --view y --clip y --flat --field velocity --component z --size 1200,800 --zoom 1.5 --out hybrid_section.png
 render hybrid_whole hybrid --view z --flat --field pressure --size 900,900 --out hybrid_whole.png
+render hybrid_projectile hybrid --bodies 0 --view z --size 300,300 --out hybrid_projectile.png
 render no_output missing_folder --out x.png
 render bad_field fe --field plastic_stran --out x.png
 render bad_step fe --step 7 --out x.png
@@ -69,7 +70,7 @@ timeout 600 xvfb-run -a -s "-screen 0 1600x1200x24 -noreset" bash pictures.sh
 # Without a display, as a user runs it: render.py starts an Xvfb of its own.
 (unset DISPLAY; "$SRC/scripts/render.py" fe --view iso --size 320,240 --out own_display.png >own_display.out 2>own_display.err
  echo $? >own_display.code)
-for name in fe_section fe_eroded hybrid_section hybrid_whole own_display; do
+for name in fe_section fe_eroded hybrid_section hybrid_whole hybrid_projectile own_display; do
   if [[ $(cat $name.code 2>/dev/null) != 0 ]]; then
     echo "FAIL: render.py $name exited with $(cat $name.code 2>/dev/null)"; tail -n 20 $name.err; exit 1
   fi
@@ -204,6 +205,14 @@ found = (cols.min() + int(col_lo) - margin, cols.max() + int(col_lo) - margin,
 expected = (col_lo, col_hi, row_lo, row_hi)
 for side, f_, e_ in zip(("left", "right", "top", "bottom"), found, expected):
     check(abs(f_ - e_) <= 2, f"hybrid whole: the silhouette's {side} edge is at pixel {f_}, the model's at {e_:.1f}")
+# --bodies 0: the projectile's elements alone, no particle of the plate's core.
+text = open("hybrid_projectile.out").read()
+with last("hybrid") as f:
+    projectile = int((f["mesh/element_body"][:] == 0).sum())
+drawn = int(re.search(r"mesh: (\d+) elements drawn", text).group(1))
+particles = re.search(r"particles: (\d+) drawn", text)
+check(drawn == projectile > 0 and particles and int(particles.group(1)) == 0,
+      f"--bodies 0 drew {drawn} elements and {particles.group(1) if particles else '?'} particles, expected {projectile} and 0")
 size = Image.open("own_display.png").size
 check(size == (320, 240), f"render.py without a display wrote a picture of {size} pixels, expected (320, 240)")
 print(f"hybrid whole: silhouette {found}, the model's box {tuple(round(v, 1) for v in expected)}")
