@@ -25,6 +25,11 @@ set_target_properties(hvi_unit_tests PROPERTIES UNITY_BUILD OFF)
 # and the 80 files still run in seconds. Not the MPI tests: some check every step in their own
 # code (sph_fe_no_passthrough on 2 ranks: 31 s at -Og against 19 s).
 target_compile_options(hvi_unit_tests PRIVATE -Og)
+# The headers most test files parse, compiled once: the 68 files' Release compile takes 62 s instead
+# of 90 s on 2 cores (adding the most used hvi headers gains nothing more). A file that forgets one
+# of these includes still compiles here, so each file keeps its own.
+target_precompile_headers(hvi_unit_tests PRIVATE <gtest/gtest.h> <algorithm> <array> <cmath> <map> <numbers>
+                          <random> <set> <string> <vector> <Eigen/Dense>)
 add_test(NAME unit COMMAND hvi_unit_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(unit PROPERTIES ENVIRONMENT "${HVI_TEST_ENV}" LABELS unit TIMEOUT 900)
 
