@@ -26,8 +26,11 @@
 namespace {
 
 constexpr const char* kUsage = R"(usage:
-  hvi run DECK.toml [--out DIR] [--restart CHECKPOINT.h5] [--max-steps N] [PETSc options, e.g. -log_view]
-  hvi check DECK.toml [--out DIR]
+  hvi run DECK.toml [--out DIR] [--restart CHECKPOINT.h5] [--max-steps N] [--set PATH=VALUE ...]
+          [PETSc options, e.g. -log_view]
+  hvi check DECK.toml [--out DIR] [--set PATH=VALUE ...]
+      --set replaces or adds one deck key before the deck is read, e.g. --set run.end_time=20e-6,
+      --set 'body.projectile.velocity=[0, 0, -700]' (docs/deck.md "Changing a deck from the command line")
   hvi fragments INPUT [--method connectivity|dbscan] [--eps L] [--min-points K] [--dust N] [--csv FILE]
                 [--bodies I,J]
   hvi material MATERIAL.toml --path uniaxial_stress|uniaxial_strain|shear --rate R --to STRAIN
@@ -81,7 +84,7 @@ double parse_number(const std::string& option, const std::string& value) {
 }
 
 bool is_hvi_option(const std::string& arg) {
-  for (const char* option : {"--help", "--version", "--out", "--restart", "--max-steps", "--path", "--rate", "--to",
+  for (const char* option : {"--help", "--version", "--out", "--restart", "--set", "--max-steps", "--path", "--rate", "--to",
                              "--temperature", "--steps", "--units"})
     if (arg == option) return true;
   return hvi::analysis::is_fragments_option(arg) || hvi::analysis::is_radiograph_option(arg);
@@ -105,6 +108,8 @@ CommandLine parse_command_line(int argc, char** argv) {
       cl.run.out_dir = value();
     } else if (arg == "--restart") {
       cl.run.restart = value();
+    } else if (arg == "--set") {
+      cl.run.overrides.push_back(value());
     } else if (arg == "--units") {
       cl.convert.units = value();
       cl.units_given = true;
@@ -183,6 +188,8 @@ CommandLine parse_command_line(int argc, char** argv) {
     const char* option = cl.run.out_dir ? "--out" : cl.run.restart ? "--restart" : "--max-steps";
     throw hvi::InputError({"command line", 0, 0}, option, "does not apply to hvi material");
   }
+  if (!cl.run.overrides.empty() && cl.command != "run" && cl.command != "check")
+    throw hvi::InputError({"command line", 0, 0}, "--set", "only applies to hvi run and hvi check");
   if (cl.command == "check" && cl.run.restart)
     throw hvi::InputError({"command line", 0, 0}, "--restart", "only applies to hvi run");
   return cl;

@@ -9,6 +9,7 @@
 #include <iterator>
 
 #include "deck_files.hpp"
+#include "deck_overrides.hpp"
 #include "sections.hpp"
 #include "table_reader.hpp"
 
@@ -30,7 +31,8 @@ Model parse_deck(const std::string& path, const FileReader& read, const ParseOpt
   using namespace detail;
   DeckFiles files(read, path, options.include_dirs);
   const SourceFile deck_file = files.read_deck();
-  const toml::table root = parse_toml(deck_file.text, path);
+  toml::table root = parse_toml(deck_file.text, path);
+  apply_overrides(root, options.overrides);
   const TableReader deck(root, path, "the deck", "");
   deck.reject_unknown_keys({"title", "run", "output", "checkpoint", "sph", "fem", "material", "body", "wall",
                             "contact", "boundary", "initial", "detonation", "fragments", "metrics"});
@@ -57,6 +59,11 @@ Model parse_deck(const std::string& path, const FileReader& read, const ParseOpt
   if (auto metrics = deck.optional_table("metrics"))
     model.metrics = parse_metrics(*metrics, model.bodies, model.hybrids);
   model.sources = files.sources();
+  if (!options.overrides.empty()) {
+    std::string lines;
+    for (const std::string& assignment : options.overrides) lines += assignment + "\n";
+    model.sources.emplace_back(kOverridesSource, std::move(lines));
+  }
   return model;
 }
 

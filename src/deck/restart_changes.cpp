@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "hvi/core/error.hpp"
+#include "hvi/deck/parser.hpp"
 #include "table_reader.hpp"
 
 namespace hvi::deck {
@@ -131,6 +132,37 @@ bool is_toml(const std::string& path) { return path.size() >= 5 && path.ends_wit
 
 void refuse_physics_changes(const Model& stored, const Model& now, const std::string& checkpoint) {
   if (stored.sources.empty() || now.sources.empty()) return;
+  // --set's options, the sources' last entry when there are any: those that change the model
+  // compare as they were typed; those of the run-control tables may change, as in the deck.
+  const auto all_overrides = [](const Model& model) {
+    const auto& last = model.sources.back();
+    return last.first == kOverridesSource ? last.second : std::string();
+  };
+  const auto overrides = [&](const Model& model) {
+    std::string physics;
+    const std::string lines = all_overrides(model);
+    for (std::size_t start = 0, end; (end = lines.find('\n', start)) != std::string::npos; start = end + 1) {
+      const std::string line = lines.substr(start, end - start);
+      const std::string table = line.substr(0, line.find_first_of(".="));
+      if (table != "run" && table != "output" && table != "checkpoint" && table != "fragments" && table != "metrics")
+        physics += line + "\n";
+    }
+    return physics;
+  };
+  const auto listed = [](const std::string& lines) {
+    if (lines.empty()) return std::string("no --set");
+    std::string out;
+    for (std::size_t start = 0, end; (end = lines.find('\n', start)) != std::string::npos; start = end + 1)
+      out += (out.empty() ? "--set " : " --set ") + lines.substr(start, end - start);
+    return out;
+  };
+  if (overrides(stored) != overrides(now))
+    throw InputError({"command line", 0, 0}, "--set",
+                     "the run in " + checkpoint + " started with " + listed(overrides(stored)) + ", this restart has " +
+                         listed(overrides(now)) +
+                         " (not counting [run], [output], [checkpoint], [fragments] and [metrics]): a restart takes "
+                         "the --set options of the run it continues");
+  const auto files = [&](const Model& model) { return model.sources.size() - (all_overrides(model).empty() ? 0 : 1); };
   // The deck itself, its run-control tables left out.
   {
     const toml::table a = detail::parse_toml(stored.sources.front().second, stored.sources.front().first);
@@ -140,7 +172,7 @@ void refuse_physics_changes(const Model& stored, const Model& now, const std::st
   }
   // The same keys read the same include files, in the same order (a different count would have
   // shown as a changed key above); each compares whole.
-  const std::size_t includes = std::min(stored.sources.size(), now.sources.size());
+  const std::size_t includes = std::min(files(stored), files(now));
   for (std::size_t i = 1; i < includes; ++i) {
     const auto& [stored_path, stored_text] = stored.sources[i];
     const auto& [now_path, now_text] = now.sources[i];

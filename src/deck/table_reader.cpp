@@ -84,6 +84,8 @@ toml::table parse_toml(const std::string& deck_text, const std::string& file) {
 }
 
 SourceLocation location_in(const std::string& file, const toml::source_region& region) {
+  // Only the keys and values `--set` inserted have no position (deck_overrides.hpp).
+  if (region.begin.line == 0 && !region.path) return {"--set", 0, 0};
   return {file, static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)};
 }
 

@@ -345,6 +345,7 @@ deck::Model load_model(const RunOptions& options, MPI_Comm comm) {
   deck::ParseOptions parse;
   parse.include_dirs = deck::default_include_dirs();
   parse.output_dir = options.out_dir;
+  parse.overrides = options.overrides;
   deck::Model now = deck::parse_deck(options.deck, collective_reader(comm), parse);
   if (options.max_steps) now.run.max_steps = options.max_steps;
   if (!options.restart) return now;
@@ -359,7 +360,12 @@ deck::Model load_model(const RunOptions& options, MPI_Comm comm) {
     return it->second;
   };
   // Include files resolve exactly as when the checkpointed run started (same search folders); the
-  // texts come from the checkpoint, so later edits of those files do not change the model.
+  // texts come from the checkpoint, so later edits of those files do not change the model. So do
+  // that run's --set options (refuse_physics_changes refuses a restart whose --set differ).
+  parse.overrides.clear();
+  if (const auto it = stored.find(deck::kOverridesSource); it != stored.end())
+    for (std::size_t start = 0, end; (end = it->second.find('\n', start)) != std::string::npos; start = end + 1)
+      parse.overrides.push_back(it->second.substr(start, end - start));
   deck::Model model = deck::parse_deck(meta.sources.front().first, from_checkpoint, parse);
   model.run = now.run;
   model.output = now.output;

@@ -23,7 +23,13 @@ struct ParseOptions {
   std::vector<std::string> include_dirs;
   // --out from the command line; wins over [output] dir.
   std::optional<std::string> output_dir;
+  // --set PATH=VALUE from the command line, in order: deck keys replaced or added before the deck
+  // is validated (docs/deck.md "Changing a deck from the command line"). The model's sources end
+  // with them as one more "file", kOverridesSource, one per line, so that a checkpoint keeps them.
+  std::vector<std::string> overrides;
 };
+
+inline constexpr const char* kOverridesSource = "--set";
 
 // Parses and validates the deck at `path`. Model::sources lists every file read, deck first.
 Model parse_deck(const std::string& path, const FileReader& read, const ParseOptions& options = {});

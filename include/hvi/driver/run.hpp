@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "hvi/deck/model.hpp"
 
@@ -16,6 +17,7 @@ struct RunOptions {
   std::optional<std::string> out_dir;          // --out
   std::optional<std::string> restart;          // --restart CHECKPOINT
   std::optional<std::int64_t> max_steps;       // --max-steps (overrides [run] max_steps)
+  std::vector<std::string> overrides;          // --set PATH=VALUE, in order (deck::ParseOptions)
 };
 
 // Parses and validates the deck on every rank (files read on rank 0, see collective_file.hpp).
