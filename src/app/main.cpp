@@ -12,6 +12,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hvi/analysis/fragments_command.hpp"
@@ -22,6 +23,7 @@
 #include "hvi/driver/material_driver.hpp"
 #include "hvi/driver/run.hpp"
 #include "hvi/io/h5file.hpp"
+#include "hvi/sweep/sweep.hpp"
 
 namespace {
 
@@ -47,6 +49,11 @@ constexpr const char* kUsage = R"(usage:
                  [--detector-distance E]
       renders flash X-ray images (16-bit PNG) of a run's field outputs and FXRIP's sequence.json
       (docs/fxrip.md "hvi radiograph")
+  hvi sweep DECK.toml --vary PATH=START:STOP:STEP|V1,V2,... [--vary ...] [--set PATH=VALUE ...] [--out DIR]
+            [--ranks N] [--mpiexec MPIRUN] [--max-steps N]
+      runs the deck once per combination of the varied keys (each case `hvi run --set ...` in
+      DIR/case_NNN; a case finished before is kept) and tabulates their metrics in DIR/sweep.csv;
+      a --vary NAME without a dot is a variable for {NAME} in --set values (docs/sweep.md)
   hvi --version | --help
 Run in parallel with: mpirun -n N hvi run DECK.toml
 Exit codes: 0 ok, 1 other failure, 2 bad input (deck, file, option), 3 numerical failure,
@@ -232,6 +239,8 @@ void report_unused_petsc_options() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // hvi sweep starts each case as a job of its own, so it runs without MPI itself.
+  if (argc > 1 && std::string_view(argv[1]) == "sweep") return hvi::sweep::run_sweep_command(argc, argv);
   MPI_Init(&argc, &argv);
   hvi::Log::instance().set_comm(MPI_COMM_WORLD);
   int code = hvi::kExitOk;

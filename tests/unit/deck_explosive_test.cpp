@@ -247,7 +247,7 @@ TEST(DeckExplosive, ShippedCompBMaterials) {
 
 TEST(DeckExplosive, DetonationColumnDeckParses) {
   const std::string path = HVI_SOURCE_DIR "/decks/detonation_column.toml";
-  const Model model = parse_deck(path, local_file_reader(), {default_include_dirs(), std::nullopt});
+  const Model model = parse_deck(path, local_file_reader(), ParseOptions{.include_dirs = default_include_dirs()});
   ASSERT_EQ(model.materials.size(), 1u);
   EXPECT_TRUE(model.materials[0].explosive.present);
   ASSERT_EQ(model.detonations.size(), 1u);
