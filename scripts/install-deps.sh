@@ -16,8 +16,9 @@ packages=(
   libgtest-dev libgmock-dev
   # used by the tests and scripts (reading HDF5 output, plots)
   python3-h5py python3-numpy python3-matplotlib python3-opencv
-  # FXRIP's window (scripts/fxrip/gui.py) and its test under a virtual X server
-  python3-tk xvfb
+  # FXRIP's window (scripts/fxrip/gui.py) and its test under a virtual X server; xvfb-run needs
+  # xauth, only a recommendation of xvfb (a fresh Debian 12 has none: every xvfb-run failed there)
+  python3-tk xvfb xauth
   # ParaView: scripts/render.py (pvpython is in python3-paraview) and the tests that open the
   # output with it; Mesa's software OpenGL for rendering under Xvfb; PIL to read pictures back
   paraview python3-paraview libgl1-mesa-dri libglx-mesa0 python3-pil

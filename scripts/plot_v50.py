@@ -1,13 +1,14 @@
 #!/usr/bin/python3
-"""Residual velocity against impact speed from scripts/v50.sh's v50.csv, with the Recht-Ipson fit.
+"""Residual velocity against impact speed from hvi v50's v50.csv, with the Recht-Ipson fit.
 
 Usage: scripts/plot_v50.py V50.csv [OUT.png] [--reference V --reference-label TEXT]
 
 Draws each run (perforating: its residual velocity; stopped: an open marker at 0), the bisection's
-v50 (the csv's last row) and, with two or more perforating runs, the Recht-Ipson curve
-v_r = a sqrt(v^2 - v_bl^2) (p = 2) fitted to them. With p = 2 the fit is linear, v_r^2 = a^2 v^2 -
-a^2 v_bl^2, so it is a least-squares line through (v^2, v_r^2); a is m / (m + m_plug) when the
-plug takes all its momentum from the impactor. --reference draws a measured ballistic limit (e.g.
+v50 (the csv's last row) and the Recht-Ipson curve v_r = a (v^p - v_bl^p)^(1/p): hvi v50's own fit
+from v50_fit.csv next to the table when it is there, else one with p = 2 fitted here to the
+perforating runs (two or more). With p = 2 the fit is linear, v_r^2 = a^2 v^2 - a^2 v_bl^2, so it
+is a least-squares line through (v^2, v_r^2); a is m / (m + m_plug) when the plug takes all its
+momentum from the impactor. --reference draws a measured ballistic limit (e.g.
 the thesis's 560 m/s for the 6.5 mm MARS 300 plate) to compare with. Prints the fit's a and v_bl.
 OUT.png defaults to V50.png next to the table. Runs headless (Agg backend); exit 2 on a bad table.
 """
@@ -25,7 +26,7 @@ def read(path):
         sys.exit(f"plot_v50.py: {path}: {error.strerror}")
     needed = {"speed_m_s", "perforated", "residual_velocity_m_s"}
     if not rows or not needed <= set(rows[0]):
-        print(f"plot_v50.py: {path}: not a v50.csv of scripts/v50.sh (needs the columns {', '.join(sorted(needed))})",
+        print(f"plot_v50.py: {path}: not a v50.csv of hvi v50 (needs the columns {', '.join(sorted(needed))})",
               file=sys.stderr)
         sys.exit(2)
     runs, v50 = [], None
@@ -64,6 +65,12 @@ def main():
     args = p.parse_args()
     runs, v50 = read(args.table)
     fit = recht_ipson(runs)
+    p_fit = 2.0
+    fit_file = os.path.join(os.path.dirname(os.path.abspath(args.table)), "v50_fit.csv")
+    if os.path.isfile(fit_file):
+        given = {row["quantity"]: float(row["value"]) for row in csv.DictReader(open(fit_file))}
+        if "recht_ipson_a" in given:
+            fit, p_fit = (given["recht_ipson_a"], given["recht_ipson_v_bl"]), given["recht_ipson_p"]
 
     import matplotlib
     matplotlib.use("Agg")
@@ -79,9 +86,10 @@ def main():
     if fit:
         a, v_bl = fit
         speeds = [v_bl + (top - v_bl) * k / 200 for k in range(201)]
-        ax.plot(speeds, [a * math.sqrt(max(v * v - v_bl * v_bl, 0)) for v in speeds], "-", color="C0",
-                label=f"Recht-Ipson fit: a = {a:.3f}, $v_{{bl}}$ = {v_bl:.1f} m/s")
-        print(f"plot_v50.py: Recht-Ipson fit to {len(perforating)} perforating runs: a = {a:.6g}, v_bl = {v_bl:.6g} m/s")
+        ax.plot(speeds, [a * max(v**p_fit - v_bl**p_fit, 0) ** (1 / p_fit) for v in speeds], "-", color="C0",
+                label=f"Recht-Ipson fit: a = {a:.3f}, p = {p_fit:.2f}, $v_{{bl}}$ = {v_bl:.1f} m/s")
+        print(f"plot_v50.py: Recht-Ipson fit to {len(perforating)} perforating runs: a = {a:.6g}, v_bl = {v_bl:.6g} m/s"
+              + ("" if p_fit == 2.0 else f", p = {p_fit:.6g} (hvi v50's)"))
     if v50 is not None:
         ax.axvline(v50, color="k", linestyle="--", linewidth=1, label=f"bisection: $v_{{50}}$ = {v50:g} m/s")
     if args.reference is not None:

@@ -54,6 +54,10 @@ constexpr const char* kUsage = R"(usage:
       runs the deck once per combination of the varied keys (each case `hvi run --set ...` in
       DIR/case_NNN; a case finished before is kept) and tabulates their metrics in DIR/sweep.csv;
       a --vary NAME without a dot is a variable for {NAME} in --set values (docs/sweep.md)
+  hvi v50 DECK.toml --low V --high V [--tolerance T] [--also V,V,...] --set 'PATH=...{speed}...' [--out DIR]
+          [--ranks N] [--mpiexec MPIRUN] [--max-steps N]
+      the ballistic limit by bisection on metrics.csv's perforated (to T m/s, default 10), and the
+      Recht-Ipson fit v_r = a (v^p - v_bl^p)^(1/p) to the perforating shots: DIR/v50.csv, v50_fit.csv
   hvi --version | --help
 Run in parallel with: mpirun -n N hvi run DECK.toml
 Exit codes: 0 ok, 1 other failure, 2 bad input (deck, file, option), 3 numerical failure,
@@ -239,8 +243,9 @@ void report_unused_petsc_options() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // hvi sweep starts each case as a job of its own, so it runs without MPI itself.
+  // hvi sweep and hvi v50 start each case as a job of its own, so they run without MPI themselves.
   if (argc > 1 && std::string_view(argv[1]) == "sweep") return hvi::sweep::run_sweep_command(argc, argv);
+  if (argc > 1 && std::string_view(argv[1]) == "v50") return hvi::sweep::run_v50_command(argc, argv);
   MPI_Init(&argc, &argv);
   hvi::Log::instance().set_comm(MPI_COMM_WORLD);
   int code = hvi::kExitOk;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "case_runner.hpp"
 #include "hvi/core/error.hpp"
 #include "hvi/sweep/sweep.hpp"
 
@@ -27,16 +28,6 @@ bool as_number(const std::string& text, double& x) {
   return !text.empty() && *end == '\0' && std::isfinite(x);
 }
 
-// The shortest text that reads back as x: "650", "0.0001", "1e-06".
-std::string number_text(double x) {
-  char text[32];
-  for (int digits = 6; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, x);
-    if (std::strtod(text, nullptr) == x) break;
-  }
-  return text;
-}
-
 std::vector<std::string> range_values(const std::string& spec, const std::string& range) {
   const auto first = range.find(':');
   const auto second = range.find(':', first + 1);
@@ -58,7 +49,7 @@ std::vector<std::string> range_values(const std::string& spec, const std::string
     double x = start + static_cast<double>(k) * step;
     const double scale = std::pow(10.0, 12 - std::floor(std::log10(std::max({std::abs(start), std::abs(stop), std::abs(step)}))));
     x = std::round(x * scale) / scale;
-    values.push_back(number_text(x));
+    values.push_back(detail::number_text(x));
   }
   return values;
 }

@@ -2,7 +2,7 @@
 # Perforation metrics (metrics.csv: target_pieces, plug_mass, plug_velocity, perforated; docs/output.md)
 # on a plate that plugs: tests/data/decks/perforation_fem.toml, a blunt elastic steel cylinder
 # (0.588 g, radius 2 mm) on a clamped 2 mm Al 6061-T6 plate, FE. Its ballistic limit lies between
-# 200 and 206 m/s (scripts/v50.sh and a sweep; Recht-Ipson fits the residual velocities at 206-600
+# 200 and 206 m/s (hvi v50, then scripts/v50.sh, and a sweep; Recht-Ipson fits the residual velocities at 206-600
 # m/s with 199-210 m/s: docs/measurements.md "A plug at last").
 #   - 100 m/s, well below: the plate stays one piece, no plug, not perforated, the cylinder rebounds;
 #   - 600 m/s, well above: perforated by a plug sheared out at the cylinder's

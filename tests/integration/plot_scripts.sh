@@ -39,13 +39,13 @@ with open("fragments.csv", "w") as f:
         f.write(f"{k + 1},{int(m / 1e-6)},{m:.10e},0,0,0,100,0,0,100,{0.5 * m * 1e4:.10e}\n")
 with open("fragments_distribution.csv", "w") as f:
     f.write("mass,count_greater_or_equal\n2.0e-03,1\n1.0e-03,3\n1.0e-04,10\n")
-# v50.csv as scripts/v50.sh writes it, residual velocities exactly on Recht-Ipson's curve
+# v50.csv as hvi v50 writes it, residual velocities exactly on Recht-Ipson's curve
 # v_r = 0.8 sqrt(v^2 - 200^2): the fit must give back a = 0.8 and v_bl = 200 m/s.
 with open("v50.csv", "w") as f:
-    f.write("speed_m_s,perforated,residual_velocity_m_s,plug_mass_kg,recht_ipson_v_bl_m_s\n150,0,20.0,0,nan\n")
+    f.write("speed_m_s,perforated,residual_velocity_m_s,plug_mass_kg\n150,0,20.0,0\n")
     for v in (250.0, 300.0, 400.0):
-        f.write(f"{v},1,{0.8 * math.sqrt(v * v - 200.0**2):.12g},1e-4,nan\n")
-    f.write("v50,206.25,,,\n")
+        f.write(f"{v},1,{0.8 * math.sqrt(v * v - 200.0**2):.12g},1e-4\n")
+    f.write("v50,206.25,,\n")
 with open("not_a_table.csv", "w") as f:
     f.write("a,b\n1,2\n")
 PYTHON

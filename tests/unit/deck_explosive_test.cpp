@@ -247,7 +247,9 @@ TEST(DeckExplosive, ShippedCompBMaterials) {
 
 TEST(DeckExplosive, DetonationColumnDeckParses) {
   const std::string path = HVI_SOURCE_DIR "/decks/detonation_column.toml";
-  const Model model = parse_deck(path, local_file_reader(), ParseOptions{.include_dirs = default_include_dirs()});
+  ParseOptions options;
+  options.include_dirs = default_include_dirs();
+  const Model model = parse_deck(path, local_file_reader(), options);
   ASSERT_EQ(model.materials.size(), 1u);
   EXPECT_TRUE(model.materials[0].explosive.present);
   ASSERT_EQ(model.detonations.size(), 1u);

@@ -36,4 +36,9 @@ std::vector<std::string> case_overrides(const std::vector<Variation>& variations
 // Returns the exit code: 0 when every case finished, 1 when one failed, 2 on bad input.
 int run_sweep_command(int argc, char** argv);
 
+// `hvi v50 DECK --low V --high V ...` (docs/sweep.md "The ballistic limit"): bisection on
+// metrics.csv's `perforated`, each shot a case as in a sweep, and the Recht-Ipson fit. Without MPI.
+// Returns 0, 1 when a shot failed or the bracket does not hold, 2 on bad input.
+int run_v50_command(int argc, char** argv);
+
 }  // namespace hvi::sweep
