@@ -50,11 +50,9 @@ class Bisection {
   const Shot& shoot(double speed) {
     const std::string text = detail::number_text(speed);
     if (const auto known = shots_.find(speed); known != shots_.end()) return known->second;
-    std::vector<std::string> overrides;
-    for (std::string set : job_.sets) {
-      for (std::size_t at; (at = set.find("{speed}")) != std::string::npos;) set.replace(at, 7, text);
-      overrides.push_back(set);
-    }
+    // The speed is a sweep variable: {speed} in the --set values takes each shot's value.
+    const std::vector<Variation> speed_variable = {{"speed", {text}, true}};
+    const std::vector<std::string> overrides = case_overrides(speed_variable, {text}, job_.sets);
     const fs::path folder = fs::path(job_.out) / ("v_" + text);
     const detail::CaseResult result = detail::run_case(job_, folder, overrides, "speed = " + text + " m/s");
     if (result.exit_code != 0) throw CaseFailed{text, result.exit_code, folder.string() + ".log"};
