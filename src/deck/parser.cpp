@@ -67,6 +67,15 @@ Model parse_deck(const std::string& path, const FileReader& read, const ParseOpt
   return model;
 }
 
+std::vector<std::string> overrides_of(const std::vector<std::pair<std::string, std::string>>& sources) {
+  std::vector<std::string> overrides;
+  if (sources.empty() || sources.back().first != kOverridesSource) return overrides;
+  const std::string& lines = sources.back().second;
+  for (std::size_t start = 0, end; (end = lines.find('\n', start)) != std::string::npos; start = end + 1)
+    overrides.push_back(lines.substr(start, end - start));
+  return overrides;
+}
+
 FileReader local_file_reader() {
   return [](const std::string& path) -> std::optional<std::string> {
     std::error_code error;

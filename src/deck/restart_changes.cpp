@@ -134,26 +134,19 @@ void refuse_physics_changes(const Model& stored, const Model& now, const std::st
   if (stored.sources.empty() || now.sources.empty()) return;
   // --set's options, the sources' last entry when there are any: those that change the model
   // compare as they were typed; those of the run-control tables may change, as in the deck.
-  const auto all_overrides = [](const Model& model) {
-    const auto& last = model.sources.back();
-    return last.first == kOverridesSource ? last.second : std::string();
-  };
-  const auto overrides = [&](const Model& model) {
-    std::string physics;
-    const std::string lines = all_overrides(model);
-    for (std::size_t start = 0, end; (end = lines.find('\n', start)) != std::string::npos; start = end + 1) {
-      const std::string line = lines.substr(start, end - start);
+  const auto overrides = [](const Model& model) {
+    std::vector<std::string> physics;
+    for (const std::string& line : overrides_of(model.sources)) {
       const std::string table = line.substr(0, line.find_first_of(".="));
       if (table != "run" && table != "output" && table != "checkpoint" && table != "fragments" && table != "metrics")
-        physics += line + "\n";
+        physics.push_back(line);
     }
     return physics;
   };
-  const auto listed = [](const std::string& lines) {
+  const auto listed = [](const std::vector<std::string>& lines) {
     if (lines.empty()) return std::string("no --set");
     std::string out;
-    for (std::size_t start = 0, end; (end = lines.find('\n', start)) != std::string::npos; start = end + 1)
-      out += (out.empty() ? "--set " : " --set ") + lines.substr(start, end - start);
+    for (const std::string& line : lines) out += (out.empty() ? "--set " : " --set ") + line;
     return out;
   };
   if (overrides(stored) != overrides(now))
@@ -162,7 +155,9 @@ void refuse_physics_changes(const Model& stored, const Model& now, const std::st
                          listed(overrides(now)) +
                          " (not counting [run], [output], [checkpoint], [fragments] and [metrics]): a restart takes "
                          "the --set options of the run it continues");
-  const auto files = [&](const Model& model) { return model.sources.size() - (all_overrides(model).empty() ? 0 : 1); };
+  const auto files = [](const Model& model) {
+    return model.sources.size() - (model.sources.back().first == kOverridesSource ? 1 : 0);
+  };
   // The deck itself, its run-control tables left out.
   {
     const toml::table a = detail::parse_toml(stored.sources.front().second, stored.sources.front().first);

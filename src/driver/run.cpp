@@ -362,10 +362,7 @@ deck::Model load_model(const RunOptions& options, MPI_Comm comm) {
   // Include files resolve exactly as when the checkpointed run started (same search folders); the
   // texts come from the checkpoint, so later edits of those files do not change the model. So do
   // that run's --set options (refuse_physics_changes refuses a restart whose --set differ).
-  parse.overrides.clear();
-  if (const auto it = stored.find(deck::kOverridesSource); it != stored.end())
-    for (std::size_t start = 0, end; (end = it->second.find('\n', start)) != std::string::npos; start = end + 1)
-      parse.overrides.push_back(it->second.substr(start, end - start));
+  parse.overrides = deck::overrides_of(meta.sources);
   deck::Model model = deck::parse_deck(meta.sources.front().first, from_checkpoint, parse);
   model.run = now.run;
   model.output = now.output;

@@ -31,6 +31,9 @@ struct ParseOptions {
 
 inline constexpr const char* kOverridesSource = "--set";
 
+// The --set options a model was parsed with (its kOverridesSource entry), in order; none without one.
+std::vector<std::string> overrides_of(const std::vector<std::pair<std::string, std::string>>& sources);
+
 // Parses and validates the deck at `path`. Model::sources lists every file read, deck first.
 Model parse_deck(const std::string& path, const FileReader& read, const ParseOptions& options = {});
 
