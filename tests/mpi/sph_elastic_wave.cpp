@@ -54,9 +54,10 @@ double front_position(const Profile& profile, double slab) {
 }
 
 TEST(SphElasticWave, FrontTravelsAtLongitudinalWaveSpeed) {
-  const hvi::deck::Model model =
-      hvi::deck::parse_deck(std::string(HVI_SOURCE_DIR) + "/decks/elastic_bar.toml", hvi::deck::local_file_reader(),
-                            {hvi::deck::default_include_dirs(), std::nullopt});
+  hvi::deck::ParseOptions options;
+  options.include_dirs = hvi::deck::default_include_dirs();
+  const hvi::deck::Model model = hvi::deck::parse_deck(std::string(HVI_SOURCE_DIR) + "/decks/elastic_bar.toml",
+                                                       hvi::deck::local_file_reader(), options);
   const double K = kE / (3.0 * (1.0 - 2.0 * kNu)), G = kE / (2.0 * (1.0 + kNu));
   const double c_l = std::sqrt((K + 4.0 / 3.0 * G) / kRho);  // 6001 m/s
   const double slab = 2e-3;
